@@ -1,0 +1,1 @@
+# sources of sim/physics are added by its owner

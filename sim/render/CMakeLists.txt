@@ -1,0 +1,1 @@
+# sources of sim/render are added by its owner

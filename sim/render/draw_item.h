@@ -1,0 +1,29 @@
+#pragma once
+// What the renderer draws: a unit primitive placed, scaled and coloured in the world.
+// Physics and rendering meet only here, so either side can change without the other.
+
+#include <Eigen/Geometry>
+
+namespace handover::sim {
+
+/// Unit primitives: Box has half-extents 1 (scale = half-extents in m); Sphere has radius 1
+/// (scale = radii); Cylinder has radius 1 and half-height 1 along its local z
+/// (scale = {radius, radius, half-height}).
+enum class MeshShape { Box, Sphere, Cylinder };
+
+struct Material {
+  Eigen::Vector3f albedo_rgb{0.7f, 0.7f, 0.7f};  ///< Linear 0..1; multiplied with the texture.
+  int texture = -1;                              ///< Renderer::addTexture id, -1 for none.
+  float specular = 0.1f;
+};
+
+struct DrawItem {
+  MeshShape shape = MeshShape::Box;
+  Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d scale{1.0, 1.0, 1.0};
+  Material material;
+  bool visible_in_depth = true;  ///< False for what a depth sensor does not see (glass).
+  bool visible = true;           ///< False for what no camera sees at all.
+};
+
+}  // namespace handover::sim

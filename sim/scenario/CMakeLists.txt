@@ -1,0 +1,1 @@
+# sources of sim/scenario are added by its owner

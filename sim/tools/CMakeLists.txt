@@ -1,0 +1,2 @@
+add_executable(handover-sim handover_sim_main.cpp frame_dump.cpp frame_dump.h)
+target_link_libraries(handover-sim PRIVATE handover_sim)

@@ -1,0 +1,34 @@
+#include "sim/world/sim_object.h"
+
+namespace handover::sim {
+namespace {
+
+BodySpec bodySpecFor(const ObjectSpec& spec) {
+  BodySpec b;
+  b.shape = spec.shape == ObjectShape::Cylinder ? MeshShape::Cylinder : MeshShape::Box;
+  b.scale = spec.halfExtents();
+  b.mass_kg = spec.mass_kg;
+  b.friction = spec.friction;
+  // A little rolling friction keeps cylinders from rolling forever on the table.
+  b.rolling_friction = spec.shape == ObjectShape::Cylinder ? 0.002 : 0.0;
+  return b;
+}
+
+}  // namespace
+
+SimObject::SimObject(btDynamicsWorld& world, const ObjectSpec& spec,
+                     const Eigen::Isometry3d& T_world_object)
+    : spec_(spec), body_(std::make_unique<RigidBody>(world, bodySpecFor(spec), T_world_object)) {
+  // Small objects held in a hand must not fall asleep while the hand moves them.
+  body_->bt().setSleepingThresholds(0.005, 0.01);
+}
+
+DrawItem SimObject::drawItem() const {
+  Material m;
+  m.albedo_rgb = texture_ >= 0 ? Eigen::Vector3f(1.0f, 1.0f, 1.0f) : spec_.colour_rgb;
+  m.texture = texture_;
+  m.specular = 0.15f;
+  return body_->drawItem(m);
+}
+
+}  // namespace handover::sim

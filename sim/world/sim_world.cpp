@@ -1,0 +1,191 @@
+#include "sim/world/sim_world.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "sim/render/renderer.h"
+#include "sim/render/textures.h"
+#include "sim/world/scene_layout.h"
+
+namespace handover::sim {
+namespace {
+
+LightingPreset lightingOf(const Scenario& scenario) {
+  const auto preset = parseLightingPreset(scenario.lighting);
+  if (!preset) {
+    throw ScenarioError(scenario.source_file, "lighting",
+                        "unknown lighting preset '" + scenario.lighting + "'");
+  }
+  return *preset;
+}
+
+std::vector<ObjectSpec> catalogFor(const Scenario& scenario, const std::filesystem::path& file) {
+  std::vector<ObjectSpec> catalog = loadObjectCatalog(file);
+  if (findObject(catalog, scenario.object) == nullptr) {
+    throw ScenarioError(scenario.source_file, "object",
+                        "no object '" + scenario.object + "' in " + file.string());
+  }
+  return catalog;
+}
+
+Eigen::Isometry3d standingOnTable(const ObjectSpec& spec, const Eigen::Vector2d& xy) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(xy.x(), xy.y(), kTableTopZ + spec.size_m.z() / 2 + 1e-4);
+  return T;
+}
+
+// Free spots on the table for objects, away from the place markers (scene_layout.cpp).
+const Eigen::Vector2d kTableSpots[] = {{0.55, 0.45}, {0.70, 0.58}, {0.60, 0.78}, {0.35, 0.80},
+                                       {0.78, 0.82}, {0.10, 0.45}};
+
+}  // namespace
+
+SimWorld::SimWorld(const Scenario& scenario, const SimWorldOptions& options)
+    : scenario_(scenario),
+      seed_(options.seed.value_or(scenario.seed)),
+      lighting_(lightingOf(scenario)),
+      catalog_(catalogFor(scenario, options.catalog_file)),
+      physics_(options.physics),
+      behaviour_(scenario, seed_),
+      depth_model_(seed_ ^ 0x6b696e656374ULL),
+      rgb_noise_(seed_ ^ 0x726762ULL) {
+  scene_ = std::make_unique<StaticScene>(physics_.dynamics(), contacts_, scenario_.obstacle);
+  arm_ = std::make_unique<SimArm>(physics_, options.arm, Eigen::Isometry3d::Identity(), seed_);
+  arm_->resetJointPositions(options.arm.home_q);
+  const btMultiBody& mb = arm_->multiBody();
+  for (int i = -1; i < mb.getNumLinks(); ++i) {
+    const btCollisionObject* collider = i < 0 ? mb.getBaseCollider() : mb.getLink(i).m_collider;
+    if (collider == nullptr) continue;
+    const std::string_view part = arm_->partName(collider);
+    contacts_.tag(collider, BodyTag{std::string(part.empty() ? "arm" : part), BodyOwner::Robot, -1});
+    if (part == "finger_left" || part == "finger_right") finger_colliders_.push_back(collider);
+  }
+  std::sort(finger_colliders_.begin(), finger_colliders_.end(),
+            [&](const btCollisionObject* a, const btCollisionObject* b) {
+              return arm_->partName(a) < arm_->partName(b);
+            });
+
+  human_ = std::make_unique<HumanBody>(physics_.dynamics(), contacts_, scenario_.human, options.human);
+  placeObjects(options.table_objects);
+}
+
+SimWorld::~SimWorld() {
+  human_.reset();  // releases its grip on an object before the objects go
+  for (const auto& object : objects_) contacts_.untag(object->collider());
+}
+
+void SimWorld::placeObjects(int table_objects) {
+  const ObjectSpec& task = *findObject(catalog_, scenario_.object);
+  const bool on_table = scenario_.task == Task::ToHuman;
+  std::size_t spot = 0;
+  auto add = [&](const ObjectSpec& spec, const Eigen::Isometry3d& T) -> SimObject& {
+    objects_.push_back(std::make_unique<SimObject>(physics_.dynamics(), spec, T));
+    SimObject& object = *objects_.back();
+    contacts_.tag(object.collider(), BodyTag{"object:" + std::to_string(spec.id) + ":" + spec.name,
+                                             BodyOwner::Object, spec.id});
+    object_ptrs_.push_back(&object);
+    return object;
+  };
+  SimObject& task_object =
+      add(task, on_table ? standingOnTable(task, kTableSpots[spot++])
+                         : Eigen::Isometry3d(Eigen::Translation3d(0.8, 0.0, 0.8)));
+  task_object_ = &task_object;
+  if (on_table) {
+    human_->placeHand(behaviour_.current());
+  } else {
+    human_->startHolding(task_object, behaviour_.current());
+  }
+
+  // Other objects on the table, the same ones for every seed so scenes stay comparable.
+  int placed = 0;
+  for (const ObjectSpec& spec : catalog_) {
+    if (placed >= table_objects || spot >= std::size(kTableSpots)) break;
+    if (spec.id == task.id || spec.size_m.x() > 0.14 || spec.size_m.y() > 0.14) continue;
+    add(spec, standingOnTable(spec, kTableSpots[spot++]));
+    ++placed;
+  }
+}
+
+void SimWorld::step() {
+  const double dt = dt_s();
+  const HumanSenses senses = human_->senses(object_ptrs_, finger_colliders_);
+  const HumanIntent& intent = behaviour_.update(time_s() + dt, dt, senses);
+  human_->applyIntent(intent, dt, object_ptrs_);
+  arm_->preStep();
+  physics_.step();
+  arm_->postStep();
+  contacts_.record(*physics_.dynamics().getDispatcher(), time_s(), dt);
+}
+
+void SimWorld::stepFor(double seconds) {
+  const auto steps = static_cast<long>(std::llround(seconds / dt_s()));
+  for (long i = 0; i < steps; ++i) step();
+}
+
+Renderer& SimWorld::renderer() {
+  if (!renderer_) {
+    renderer_ = std::make_unique<Renderer>(640, 480);
+    face_texture_ = renderer_->addTexture(makeFaceTexture(scenario_.human.skin_rgb));
+    for (const auto& object : objects_) {
+      if (object->spec().textured) {
+        object->setTexture(renderer_->addTexture(makePatternTexture(object->spec().texture_seed)));
+      }
+    }
+  }
+  return *renderer_;
+}
+
+void SimWorld::collectDrawItems(std::vector<DrawItem>& items) const {
+  scene_->appendDrawItems(items);
+  arm_->appendDrawItems(items);
+  for (const auto& object : objects_) items.push_back(object->drawItem());
+  human_->appendDrawItems(items, face_texture_);
+}
+
+void SimWorld::render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
+                      RgbdFrame& frame) {
+  Renderer& r = renderer();
+  draw_items_.clear();
+  collectDrawItems(draw_items_);
+  frame.stamp_s = time_s();
+  frame.intrinsics = K;
+  frame.T_world_camera = T_world_camera;
+  r.render(draw_items_, K, T_world_camera, lightingFor(lighting_), frame.bgr, frame.depth_m);
+}
+
+void SimWorld::renderEyeInHandIdeal(RgbdFrame& frame) {
+  render(kinectIntrinsics(), arm_->T_world_camera(), frame);
+}
+
+void SimWorld::renderEyeInHand(RgbdFrame& frame) {
+  render(kinectIntrinsics(), arm_->T_world_camera(), frame);
+  // The sensor models turn the ideal images into a Kinect's: depth noise, holes, range gate.
+  ideal_depth_.create(frame.depth_m.size(), CV_32FC1);
+  frame.depth_m.copyTo(ideal_depth_);
+  depth_model_.apply(ideal_depth_, frame.depth_m, frame_index_);
+  rgb_noise_.apply(frame.bgr, frame_index_);
+  ++frame_index_;
+}
+
+Eigen::Isometry3d SimWorld::T_world_overview() {
+  // Behind and to the right of the robot, high, looking at the handover zone.
+  const Eigen::Vector3d eye(-0.55, -1.35, 1.35);
+  const Eigen::Vector3d target(0.70, 0.10, 0.55);
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << x, y, z;
+  T.translation() = eye;
+  return T;
+}
+
+void SimWorld::renderOverview(RgbdFrame& frame) {
+  render(kinectIntrinsics(), T_world_overview(), frame);
+}
+
+}  // namespace handover::sim

@@ -1,0 +1,106 @@
+#pragma once
+// The whole simulated workcell: robot arm with gripper, wrist sensor and eye-in-hand RGB-D
+// camera, table, conveyor, objects, and a behaving human; plus a fixed overview camera.
+// One call to step() advances it by one fixed physics step, deterministically.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/robot/rgbd_frame.h"
+#include "sim/physics/bullet_world.h"
+#include "sim/physics/sim_arm.h"
+#include "sim/render/kinect_model.h"
+#include "sim/render/lighting.h"
+#include "sim/scenario/human_behaviour.h"
+#include "sim/scenario/object_catalog.h"
+#include "sim/scenario/scenario.h"
+#include "sim/world/contact_recorder.h"
+#include "sim/world/human_body.h"
+#include "sim/world/sim_object.h"
+#include "sim/world/static_scene.h"
+
+namespace handover::sim {
+
+class Renderer;
+
+struct SimWorldOptions {
+  std::optional<std::uint64_t> seed;  ///< Overrides the scenario's seed.
+  PhysicsSettings physics;
+  ArmParams arm;
+  HumanBodyParams human;
+  int table_objects = 4;  ///< Besides the task object, how many catalogue objects lie on the table.
+  std::filesystem::path catalog_file = resourceDir() / "objects.json";
+};
+
+class SimWorld {
+ public:
+  explicit SimWorld(const Scenario& scenario, const SimWorldOptions& options = {});
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  /// One physics step: the human senses and acts, the arm applies its command, Bullet steps,
+  /// sensors and contacts are read.
+  void step();
+  void stepFor(double seconds);
+  double time_s() const { return physics_.time_s(); }
+  double dt_s() const { return physics_.settings().dt_s; }
+  std::uint64_t seed() const { return seed_; }
+
+  SimArm& arm() { return *arm_; }
+  const SimArm& arm() const { return *arm_; }
+  const HumanBody& human() const { return *human_; }
+  const HumanIntent& humanIntent() const { return behaviour_.current(); }
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<std::unique_ptr<SimObject>>& objects() const { return objects_; }
+  /// The object the scenario's task is about (held by a giver, on the table for to-human).
+  const SimObject& taskObject() const { return *task_object_; }
+  const ContactRecorder& contacts() const { return contacts_; }
+  const std::vector<ObjectSpec>& catalog() const { return catalog_; }
+  BulletWorld& physics() { return physics_; }
+  const StaticScene& scene() const { return *scene_; }
+
+  /// Eye-in-hand RGB-D frame with the Kinect sensor models applied; buffers are reused.
+  void renderEyeInHand(RgbdFrame& frame);
+  /// The same camera without sensor noise: what tests compare against.
+  void renderEyeInHandIdeal(RgbdFrame& frame);
+  /// The operator's fixed overview of the scene (no depth noise model).
+  void renderOverview(RgbdFrame& frame);
+  static Eigen::Isometry3d T_world_overview();
+
+  /// Everything a camera could see, as draw items (for any renderer).
+  void collectDrawItems(std::vector<DrawItem>& items) const;
+  LightingPreset lighting() const { return lighting_; }
+
+ private:
+  void placeObjects(int table_objects);
+  Renderer& renderer();
+  void render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame);
+
+  Scenario scenario_;
+  std::uint64_t seed_;
+  LightingPreset lighting_;
+  std::vector<ObjectSpec> catalog_;
+  BulletWorld physics_;
+  ContactRecorder contacts_;
+  std::unique_ptr<StaticScene> scene_;
+  std::unique_ptr<SimArm> arm_;
+  std::vector<std::unique_ptr<SimObject>> objects_;
+  std::vector<SimObject*> object_ptrs_;
+  const SimObject* task_object_ = nullptr;
+  std::unique_ptr<HumanBody> human_;
+  HumanBehaviour behaviour_;
+  std::vector<const btCollisionObject*> finger_colliders_;
+
+  std::unique_ptr<Renderer> renderer_;
+  int face_texture_ = -1;
+  KinectDepthModel depth_model_;
+  RgbNoiseModel rgb_noise_;
+  std::uint64_t frame_index_ = 0;
+  std::vector<DrawItem> draw_items_;
+  cv::Mat ideal_depth_;
+};
+
+}  // namespace handover::sim

@@ -1,0 +1,23 @@
+# QtTest suites, one executable each, registered with CTest and run offscreen.
+# Labels: `quick` runs in seconds; `slow` are scenario-length runs. `ctest -L quick` is the fast loop.
+function(handover_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_LABELS)
+    set(T_LABELS quick)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${T_LABELS}"
+    TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;HANDOVER_RESOURCES=${CMAKE_SOURCE_DIR}/resources;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+endfunction()
+
+add_subdirectory(render)
+add_subdirectory(scenario)
+add_subdirectory(physics)
+add_subdirectory(world)

@@ -1,0 +1,1 @@
+# tests of sim/physics are added by its owner

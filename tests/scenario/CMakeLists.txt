@@ -1,0 +1,1 @@
+# tests of sim/scenario are added by its owner

@@ -1,0 +1,1 @@
+# tests of sim/world are added by its owner
