@@ -1,6 +1,7 @@
 #include "sim/world/scripted_robot.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace handover::sim {
 namespace {
@@ -19,12 +20,10 @@ Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
 
 ScriptedRobot::ScriptedRobot(SimWorld& world)
     : world_(world),
-      stage_(world.scenario().task == Task::FromHuman ? Stage::Approach : Stage::AbovePick) {
+      stage_(world.scenario().task == Task::FromHuman ? Stage::Approach : Stage::AbovePick),
+      pick_position_world_(world.taskObject().T_world_object().translation()) {
   T_world_home_ = world_.arm().T_world_tcp();
   R_world_tool_forward_ = T_world_home_.linear();
-  R_world_tool_down_ =
-      Eigen::AngleAxisd(EIGEN_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix() *
-      R_world_tool_forward_;
   world_.arm().commandGripper(world_.arm().params().gripper.max_opening_m, kGripForceN);
 }
 
@@ -38,6 +37,9 @@ std::string_view ScriptedRobot::stage() const {
 void ScriptedRobot::enter(Stage stage) {
   stage_ = stage;
   stage_start_s_ = world_.time_s();
+  // Contact is a change of the wrist force: the gripper's own weight is always on the sensor.
+  tare_force_ = world_.arm().trueWristWrench().head<3>();
+  contact_steps_ = 0;
 }
 
 bool ScriptedRobot::moveTo(const Eigen::Isometry3d& T_world_goal, double max_speed_m_s) {
@@ -60,15 +62,27 @@ Eigen::Isometry3d ScriptedRobot::graspOfHeldObject(double standoff_m) const {
   const double grip_height = world_.arm().params().gripper.grip_height_m;
   Eigen::Vector3d p = object.T_world_object().translation();
   p.z() += std::max(0.0, half.z() - grip_height / 2 - 0.005);
-  p.x() -= standoff_m;
+  // Pads over the near part of the object, the gripper's palm just short of touching it.
+  p.x() += -half.x() + grip_height / 2 - standoff_m;
   return pose(R_world_tool_forward_, p);
 }
 
-Eigen::Isometry3d ScriptedRobot::pickPose(double height_m) const {
+Eigen::Isometry3d ScriptedRobot::pickPose(double standoff_m, double lift_m) const {
+  // From the side, tool level and turned toward the object: the arm's easy posture (a tool
+  // pointing straight down at the table runs the RX90's wrist into its J5 limit).
+  // Where the object stood when the pick began: a nudge must not make the target run away.
   const SimObject& object = world_.taskObject();
-  Eigen::Vector3d p = object.T_world_object().translation();
-  p.z() += object.spec().halfExtents().z() - 0.02 + height_m;
-  return pose(R_world_tool_down_, p);
+  const Eigen::Vector3d centre = pick_position_world_;
+  const Eigen::Vector3d to_object(centre.x(), centre.y(), 0.0);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(std::atan2(to_object.y(), to_object.x()), Eigen::Vector3d::UnitZ())
+          .toRotationMatrix() *
+      R_world_tool_forward_;
+  const double grip_height = world_.arm().params().gripper.grip_height_m;
+  const Eigen::Vector3d half = object.spec().halfExtents();
+  Eigen::Vector3d p = centre - to_object.normalized() * (half.x() - grip_height / 2 + standoff_m);
+  p.z() += std::max(0.0, half.z() - grip_height / 2 - 0.01) + lift_m;
+  return pose(R, p);
 }
 
 Eigen::Isometry3d ScriptedRobot::palmDelivery(double height_m) const {
@@ -78,8 +92,9 @@ Eigen::Isometry3d ScriptedRobot::palmDelivery(double height_m) const {
   const Eigen::Vector3d offset = world_.arm().T_world_tcp().translation() -
                                  object.T_world_object().translation();
   Eigen::Vector3d p = palm + offset;
-  p.z() += object.spec().halfExtents().z() + 0.015 + height_m;
-  return pose(R_world_tool_down_, p);
+  // 4 mm into the palm's surface (its half-thickness is 14 mm): the hand yields and feels it.
+  p.z() += object.spec().halfExtents().z() + 0.010 + height_m;
+  return pose(R_world_tool_forward_, p);
 }
 
 void ScriptedRobot::update() {
@@ -92,7 +107,13 @@ void ScriptedRobot::update() {
       if (moveTo(graspOfHeldObject(0.25), 0.3) || timed_out) enter(Stage::Reach);
       break;
     case Stage::Reach:
-      if (moveTo(graspOfHeldObject(0.0), 0.12) || timed_out) enter(Stage::Close);
+      // The hand yields a little when touched, so contact also ends the reach.
+      // Contact: the wrist force changed by 4 N for 20 ms (shorter spikes are the arm's own
+      // acceleration).
+      contact_steps_ = (arm.trueWristWrench().head<3>() - tare_force_).norm() > 4.0 ? contact_steps_ + 1 : 0;
+      if (moveTo(graspOfHeldObject(0.0), 0.12) || contact_steps_ > 20 || timed_out) {
+        enter(Stage::Close);
+      }
       break;
     case Stage::Close:
       arm.protectiveStop();
@@ -107,10 +128,10 @@ void ScriptedRobot::update() {
       if (moveTo(T_world_home_, 0.3) || timed_out) enter(Stage::Done);
       break;
     case Stage::AbovePick:
-      if (moveTo(pickPose(0.15), 0.3) || timed_out) enter(Stage::Descend);
+      if (moveTo(pickPose(0.20, 0.0), 0.3) || timed_out) enter(Stage::Descend);
       break;
     case Stage::Descend:
-      if (moveTo(pickPose(0.0), 0.1) || timed_out) enter(Stage::Grip);
+      if (moveTo(pickPose(0.0, 0.0), 0.1) || timed_out) enter(Stage::Grip);
       break;
     case Stage::Grip:
       arm.protectiveStop();
@@ -118,7 +139,7 @@ void ScriptedRobot::update() {
       if (in_stage > 0.6) enter(Stage::Lift);
       break;
     case Stage::Lift:
-      if (moveTo(pickPose(0.20), 0.2) || timed_out) enter(Stage::ToHand);
+      if (moveTo(pickPose(0.0, 0.15), 0.2) || timed_out) enter(Stage::ToHand);
       break;
     case Stage::ToHand:
       if (moveTo(palmDelivery(0.10), 0.3) || timed_out) enter(Stage::OntoPalm);

@@ -25,14 +25,16 @@ class ScriptedRobot {
   void enter(Stage stage);
   Eigen::Isometry3d graspOfHeldObject(double standoff_m) const;
   Eigen::Isometry3d palmDelivery(double height_m) const;
-  Eigen::Isometry3d pickPose(double height_m) const;
+  Eigen::Isometry3d pickPose(double standoff_m, double lift_m) const;
 
   SimWorld& world_;
   Stage stage_;
   double stage_start_s_ = 0.0;
   Eigen::Matrix3d R_world_tool_forward_;  // tool pointing at the human (+x)
-  Eigen::Matrix3d R_world_tool_down_;     // tool pointing at the floor
   Eigen::Isometry3d T_world_home_;
+  Eigen::Vector3d tare_force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d pick_position_world_;
+  int contact_steps_ = 0;
 };
 
 }  // namespace handover::sim

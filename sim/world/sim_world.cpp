@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/render/renderer.h"
@@ -33,7 +34,9 @@ std::vector<ObjectSpec> catalogFor(const Scenario& scenario, const std::filesyst
 }
 
 Eigen::Isometry3d standingOnTable(const ObjectSpec& spec, const Eigen::Vector2d& xy) {
+  // Turned to face the robot's base, as someone setting the table for the robot would.
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(std::atan2(xy.y(), xy.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(xy.x(), xy.y(), kTableTopZ + spec.size_m.z() / 2 + 1e-4);
   return T;
 }
@@ -159,6 +162,10 @@ void SimWorld::render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_worl
 
 void SimWorld::renderEyeInHandIdeal(RgbdFrame& frame) {
   render(kinectIntrinsics(), arm_->T_world_camera(), frame);
+}
+
+void SimWorld::renderFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame) {
+  render(kinectIntrinsics(), T_world_camera, frame);
 }
 
 void SimWorld::renderEyeInHand(RgbdFrame& frame) {

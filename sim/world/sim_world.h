@@ -66,6 +66,8 @@ class SimWorld {
   void renderEyeInHand(RgbdFrame& frame);
   /// The same camera without sensor noise: what tests compare against.
   void renderEyeInHandIdeal(RgbdFrame& frame);
+  /// The eye-in-hand camera's ideal image as if it were at T_world_camera (tests, tools).
+  void renderFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame);
   /// The operator's fixed overview of the scene (no depth noise model).
   void renderOverview(RgbdFrame& frame);
   static Eigen::Isometry3d T_world_overview();

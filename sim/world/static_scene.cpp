@@ -26,8 +26,6 @@ StaticScene::StaticScene(btDynamicsWorld& world, ContactRecorder& contacts,
   const Eigen::Vector3f wood(0.55f, 0.40f, 0.25f);
   const Eigen::Vector3f steel(0.45f, 0.47f, 0.50f);
   add("floor", MeshShape::Box, {4.0, 4.0, 0.05}, {0.5, 0.0, kFloorZ - 0.05}, {0.42f, 0.42f, 0.40f});
-  add("pedestal", MeshShape::Cylinder, {0.22, 0.22, -kFloorZ / 2 - 0.005}, {0, 0, kFloorZ / 2 - 0.005},
-      {0.30f, 0.30f, 0.32f});
   add("wall", MeshShape::Box, {0.05, 3.0, 1.5}, {2.6, 0.0, kFloorZ + 1.5}, {0.80f, 0.80f, 0.76f});
   add("table", MeshShape::Box, kTableHalf, kTableCentre, {0.85f, 0.85f, 0.82f});
   const double leg_half = (kTableTopZ - 2 * kTableHalfThickness - kFloorZ) / 2;

@@ -1,5 +1,5 @@
 #pragma once
-// The fixed furniture: floor, robot pedestal, side table with place markers, conveyor, and the
+// The fixed furniture: floor, wall, side table with place markers, conveyor, and the
 // scenario's obstacle (if any). All static bodies, tagged for contact ground truth.
 
 #include <memory>

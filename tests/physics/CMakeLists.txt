@@ -1,1 +1,2 @@
-# tests of sim/physics are added by its owner
+# The simulated arm, gripper and wrist F/T sensor.
+handover_add_test(test_arm SOURCES test_arm.cpp LIBS handover_sim LABELS quick)

@@ -1,1 +1,3 @@
-# tests of sim/scenario are added by its owner
+# Scenario files, human behaviours and the object catalogue: pure logic, runs in well under a second.
+handover_add_test(test_scenario SOURCES test_scenario.cpp LIBS handover_sim LABELS quick)
+set_target_properties(test_scenario PROPERTIES AUTOMOC ON)  # QtTest's Q_OBJECT test class

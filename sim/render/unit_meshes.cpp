@@ -1,0 +1,120 @@
+#include "sim/render/unit_meshes.h"
+
+#include <Eigen/Core>
+#include <cmath>
+#include <numbers>
+
+namespace handover::sim::detail {
+namespace {
+
+// Few segments on purpose: llvmpipe's cost is per pixel, but ~60 items must stay near 5k triangles.
+constexpr int kSphereSlices = 24;
+constexpr int kSphereStacks = 12;
+constexpr int kCylinderSegments = 24;
+
+void push(MeshData& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n, float s, float t,
+          float w) {
+  m.vertices.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {s, t}, w});
+}
+
+MeshData makeBox() {
+  MeshData m;
+  struct Face {
+    Eigen::Vector3f normal, up;
+  };
+  const Face faces[] = {{{1, 0, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, 0, 1}}, {{0, 1, 0}, {0, 0, 1}},
+                        {{0, -1, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}},  {{0, 0, -1}, {1, 0, 0}}};
+  for (const Face& f : faces) {
+    // right × up = outward normal, so the image reads unmirrored from outside.
+    const Eigen::Vector3f right = f.up.cross(f.normal);
+    const auto base = static_cast<std::uint32_t>(m.vertices.size());
+    const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};  // (right, up), CCW.
+    for (const auto& c : corners) {
+      const Eigen::Vector3f p = f.normal + c[0] * right + c[1] * f.up;
+      push(m, p, f.normal, 0.5f * (c[0] + 1.0f), 0.5f * (1.0f - c[1]), 1.0f);
+    }
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
+      m.indices.push_back(base + i);
+  }
+  return m;
+}
+
+// Longitude θ ∈ [-π, π] about z maps to s = 0.5 + θ/2π: the texture centre faces +x and the
+// image runs left-to-right as seen from outside.
+float longitudeToS(float theta) {
+  return 0.5f + theta / (2.0f * std::numbers::pi_v<float>);
+}
+
+MeshData makeSphere() {
+  MeshData m;
+  const float pi = std::numbers::pi_v<float>;
+  for (int i = 0; i <= kSphereStacks; ++i) {
+    const float t = static_cast<float>(i) / kSphereStacks;
+    const float polar = t * pi;
+    for (int j = 0; j <= kSphereSlices; ++j) {  // Seam column duplicated for s = 0 and s = 1.
+      const float theta = -pi + 2.0f * pi * static_cast<float>(j) / kSphereSlices;
+      const Eigen::Vector3f p{std::sin(polar) * std::cos(theta), std::sin(polar) * std::sin(theta),
+                              std::cos(polar)};
+      push(m, p, p, longitudeToS(theta), t, 1.0f);
+    }
+  }
+  const std::uint32_t row = kSphereSlices + 1;
+  for (std::uint32_t i = 0; i < kSphereStacks; ++i) {
+    for (std::uint32_t j = 0; j < kSphereSlices; ++j) {
+      const std::uint32_t a = i * row + j, b = a + row;  // a above b; j grows with θ.
+      if (i != 0)
+        m.indices.insert(m.indices.end(), {a, b, a + 1});
+      if (i + 1 != kSphereStacks)
+        m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
+    }
+  }
+  return m;
+}
+
+MeshData makeCylinder() {
+  MeshData m;
+  const float pi = std::numbers::pi_v<float>;
+  for (int j = 0; j <= kCylinderSegments; ++j) {
+    const float theta = -pi + 2.0f * pi * static_cast<float>(j) / kCylinderSegments;
+    const Eigen::Vector3f n{std::cos(theta), std::sin(theta), 0.0f};
+    push(m, n + Eigen::Vector3f::UnitZ(), n, longitudeToS(theta), 0.0f, 1.0f);
+    push(m, n - Eigen::Vector3f::UnitZ(), n, longitudeToS(theta), 1.0f, 1.0f);
+  }
+  for (std::uint32_t j = 0; j < kCylinderSegments; ++j) {
+    const std::uint32_t top = 2 * j, bottom = top + 1;
+    m.indices.insert(m.indices.end(), {top, bottom, bottom + 2, top, bottom + 2, top + 2});
+  }
+  for (const float side : {1.0f, -1.0f}) {  // Caps: plain albedo (texture weight 0).
+    const Eigen::Vector3f n{0.0f, 0.0f, side};
+    const auto centre = static_cast<std::uint32_t>(m.vertices.size());
+    push(m, n, n, 0.5f, 0.5f, 0.0f);
+    for (int j = 0; j < kCylinderSegments; ++j) {
+      const float theta = 2.0f * pi * static_cast<float>(j) / kCylinderSegments;
+      push(m, {std::cos(theta), std::sin(theta), side}, n, 0.5f, 0.5f, 0.0f);
+    }
+    for (std::uint32_t j = 0; j < kCylinderSegments; ++j) {
+      const std::uint32_t a = centre + 1 + j, b = centre + 1 + (j + 1) % kCylinderSegments;
+      if (side > 0)
+        m.indices.insert(m.indices.end(), {centre, a, b});
+      else
+        m.indices.insert(m.indices.end(), {centre, b, a});
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+MeshData makeUnitMesh(MeshShape shape) {
+  switch (shape) {
+    case MeshShape::Box:
+      return makeBox();
+    case MeshShape::Sphere:
+      return makeSphere();
+    case MeshShape::Cylinder:
+      return makeCylinder();
+  }
+  return makeBox();
+}
+
+}  // namespace handover::sim::detail

@@ -1,0 +1,259 @@
+// The assembled world against its own ground truth: forces a person would feel, what the
+// cameras see, the human's reactions to the robot, and determinism.
+#include <QTest>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include "sim/render/textures.h"
+#include "sim/scenario/scenario.h"
+#include "sim/world/ground_truth.h"
+#include "sim/world/scene_layout.h"
+#include "sim/world/scripted_robot.h"
+#include "sim/world/sim_world.h"
+
+using namespace handover;
+using namespace handover::sim;
+
+namespace {
+
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << x, z.cross(x), z;
+  T.translation() = eye;
+  return T;
+}
+
+/// Drives the tcp toward a goal with the true Jacobian for at most `seconds`.
+bool moveTcp(SimWorld& world, const Eigen::Isometry3d& goal, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds / world.dt_s()); ++i) {
+    const Eigen::Isometry3d T = world.arm().T_world_tcp();
+    Eigen::Vector3d v = 2.0 * (goal.translation() - T.translation());
+    if (v.norm() > 0.3) v *= 0.3 / v.norm();
+    const Eigen::AngleAxisd err(goal.linear() * T.linear().transpose());
+    Twist twist;
+    twist << v, 2.0 * err.angle() * err.axis();
+    world.arm().commandTcpTwist(twist);
+    world.step();
+    if ((goal.translation() - T.translation()).norm() < 2e-3 && err.angle() < 0.01) return true;
+  }
+  return false;
+}
+
+double forceOnHuman(const SimWorld& world, std::string_view part) {
+  double f = 0.0;
+  for (const Contact& c : world.contacts().current()) {
+    const bool a = c.a->name == part && c.b->owner == BodyOwner::Robot;
+    const bool b = c.b->name == part && c.a->owner == BodyOwner::Robot;
+    if (a || b) f += c.normal_force_n;
+  }
+  return f;
+}
+
+}  // namespace
+
+class TestWorld : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void pushingThePalmReadsTheForce();
+  void taskObjectAppearsWhereTruthSaysAndAtItsDepth();
+  void faceIsDetectedAtHandoverDistances();
+  void giverLetsGoAfterTheRobotGrips();
+  void sameSeedGivesIdenticalTrajectories();
+  void unknownObjectIsNamedInTheError();
+  void darknessKeepsDepth();
+  void everyScenarioBuildsAndSteps();
+};
+
+void TestWorld::pushingThePalmReadsTheForce() {
+  // The receiver holds an open palm out; the robot, tool level and fingers nearly closed, pushes
+  // into the hand toward the person until its wrist sensor reads 20 N (an admittance loop).
+  // The contact force the palm receives and the sensor must agree (issue 2: 20 N ± 10 %).
+  SimWorld world(loadScenario("natural-receiver"));
+  world.arm().commandGripper(0.02, 20.0);
+  world.stepFor(0.5);
+  const Eigen::Isometry3d T_world_palm = world.human().T_world_palm();
+  const Eigen::Vector3d toward_human = world.human().T_world_human().linear() * -Eigen::Vector3d::UnitX();
+  Eigen::Isometry3d start = world.arm().T_world_tcp();
+  start.translation() = T_world_palm.translation() - 0.16 * toward_human;
+  QVERIFY(moveTcp(world, start, 6.0));
+  world.arm().protectiveStop();
+  world.stepFor(0.5);
+  const Eigen::Vector3d tare = world.arm().wristWrench().head<3>();
+
+  double measured = 0.0;
+  double sensor_sum = 0.0, palm_sum = 0.0;
+  int samples = 0;
+  for (int i = 0; i < 8000; ++i) {
+    measured = (world.arm().wristWrench().head<3>() - tare).norm();
+    Twist twist = Twist::Zero();
+    twist.head<3>() = toward_human * std::clamp(0.002 * (20.0 - measured), -0.04, 0.04);
+    world.arm().commandTcpTwist(twist);
+    world.step();
+    if (i >= 6000) {  // settled: average the last two seconds
+      sensor_sum += measured;
+      palm_sum += forceOnHuman(world, "human_palm");
+      ++samples;
+    }
+  }
+  const double sensor = sensor_sum / samples, on_palm = palm_sum / samples;
+  qInfo("sensor %.2f N, contact on the palm %.2f N", sensor, on_palm);
+  QVERIFY(std::abs(sensor - 20.0) < 1.0);
+  QVERIFY2(std::abs(on_palm - 20.0) < 2.0, "palm contact force within 10 % of 20 N");
+  QVERIFY(!world.contacts().humanContacts().empty());
+  QVERIFY(world.contacts().maxHumanContactForce() >= on_palm);
+}
+
+void TestWorld::taskObjectAppearsWhereTruthSaysAndAtItsDepth() {
+  SimWorld world(loadScenario("natural-receiver"));
+  world.stepFor(0.3);
+  const SimObject& object = world.taskObject();
+  const Eigen::Isometry3d T_world_object = object.T_world_object();
+  const Eigen::Vector3d top = T_world_object * Eigen::Vector3d(0, 0, object.spec().halfExtents().z());
+  const Eigen::Isometry3d T_world_camera = lookAt(top + Eigen::Vector3d(-0.35, -0.15, 0.55), top);
+  RgbdFrame frame;
+  world.renderFrom(T_world_camera, frame);
+  const Eigen::Vector3d p_camera = T_world_camera.inverse() * top;
+  const Eigen::Vector2d uv = frame.intrinsics.project(p_camera);
+  QVERIFY(frame.intrinsics.contains(uv));
+  const float depth = frame.depth_m.at<float>(static_cast<int>(std::lround(uv.y())),
+                                              static_cast<int>(std::lround(uv.x())));
+  qInfo("top centre at (%.1f, %.1f) px: depth %.4f m, truth %.4f m", uv.x(), uv.y(), depth, p_camera.z());
+  QVERIFY(std::abs(depth - p_camera.z()) < 0.01);
+  // Its colour is the object's, not the table's.
+  const cv::Vec3b bgr = frame.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())),
+                                                static_cast<int>(std::lround(uv.x())));
+  const cv::Vec3b table = frame.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())) + 60,
+                                                  static_cast<int>(std::lround(uv.x())) + 90);
+  QVERIFY(cv::norm(cv::Vec3d(bgr) - cv::Vec3d(table)) > 20.0);
+}
+
+void TestWorld::faceIsDetectedAtHandoverDistances() {
+  cv::CascadeClassifier cascade("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml");
+  QVERIFY2(!cascade.empty(), "opencv-data's frontal face cascade is installed");
+  for (const char* name : {"natural-giver", "gloved-giver"}) {
+    SimWorld world(loadScenario(name));
+    world.stepFor(0.1);
+    const Eigen::Isometry3d T_world_face = world.human().T_world_face();
+    const Eigen::Vector3d face = T_world_face.translation();
+    const Eigen::Vector3d forward = T_world_face.linear().col(0);
+    for (double distance : {0.8, 1.2, 1.5}) {
+      RgbdFrame frame;
+      world.renderFrom(lookAt(face + forward * distance, face), frame);
+      cv::Mat gray;
+      cv::cvtColor(frame.bgr, gray, cv::COLOR_BGR2GRAY);
+      std::vector<cv::Rect> faces;
+      cascade.detectMultiScale(gray, faces, 1.1, 3, 0, cv::Size(24, 24));
+      const Eigen::Vector2d uv = frame.intrinsics.project(Eigen::Vector3d(0, 0, distance));
+      const bool found = std::any_of(faces.begin(), faces.end(), [&](const cv::Rect& r) {
+        return r.contains(cv::Point(static_cast<int>(uv.x()), static_cast<int>(uv.y())));
+      });
+      if (!found) qWarning("%s: no face at %.1f m (%zu detections)", name, distance, faces.size());
+      QVERIFY(found);
+    }
+  }
+}
+
+void TestWorld::giverLetsGoAfterTheRobotGrips() {
+  // The scripted robot grips the held object; the natural giver lets go ~0.3 s after feeling it.
+  SimWorld world(loadScenario("natural-giver"));
+  ScriptedRobot robot(world);
+  double gripped_at = -1.0, released_at = -1.0;
+  while (world.time_s() < 20.0 && released_at < 0.0) {
+    robot.update();
+    world.step();
+    if (gripped_at < 0.0 && world.arm().gripperForce() > 5.0) gripped_at = world.time_s();
+    if (world.human().held() == nullptr) released_at = world.time_s();
+  }
+  qInfo("gripped at %.3f s, released at %.3f s", gripped_at, released_at);
+  QVERIFY(gripped_at > 0.0);
+  QVERIFY(released_at > gripped_at);
+  // 0.3 s reaction (the scenario's delay) plus the time for the grip force to build up.
+  QVERIFY(released_at - gripped_at < 1.0);
+  // Released, the object hangs in the gripper: it is not on the floor.
+  world.stepFor(1.0);
+  QVERIFY(world.taskObject().T_world_object().translation().z() > kTableTopZ);
+  QVERIFY(world.human().held() == nullptr);
+}
+
+void TestWorld::sameSeedGivesIdenticalTrajectories() {
+  auto trajectory = [](std::uint64_t seed) {
+    SimWorldOptions options;
+    options.seed = seed;
+    SimWorld world(loadScenario("wandering-giver"), options);
+    ScriptedRobot robot(world);
+    std::vector<double> samples;
+    for (int i = 0; i < 3000; ++i) {
+      robot.update();
+      world.step();
+      if (i % 10 == 0) {
+        const Vector6d q = world.arm().q();
+        samples.insert(samples.end(), q.data(), q.data() + 6);
+        const Eigen::Vector3d palm = world.human().T_world_palm().translation();
+        samples.insert(samples.end(), palm.data(), palm.data() + 3);
+        const Eigen::Vector3d obj = world.taskObject().T_world_object().translation();
+        samples.insert(samples.end(), obj.data(), obj.data() + 3);
+        samples.push_back(world.arm().wristWrench()[2]);
+      }
+    }
+    return samples;
+  };
+  const std::vector<double> a = trajectory(7), b = trajectory(7), c = trajectory(8);
+  QCOMPARE(a.size(), b.size());
+  QVERIFY2(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0, "bit-identical");
+  QVERIFY(a != c);
+}
+
+void TestWorld::unknownObjectIsNamedInTheError() {
+  Scenario scenario = loadScenario("natural-giver");
+  scenario.object = "no-such-thing";
+  try {
+    SimWorld world(scenario);
+    QFAIL("expected a ScenarioError");
+  } catch (const ScenarioError& e) {
+    QCOMPARE(QString::fromStdString(e.field), QString("object"));
+    QVERIFY(QString(e.what()).contains("no-such-thing"));
+  }
+}
+
+void TestWorld::darknessKeepsDepth() {
+  RgbdFrame normal, dark;
+  {
+    SimWorld world(loadScenario("natural-giver"));
+    world.renderEyeInHandIdeal(normal);
+  }
+  {
+    Scenario scenario = loadScenario("natural-giver");
+    scenario.lighting = "dark";
+    SimWorld world(scenario);
+    world.renderEyeInHandIdeal(dark);
+  }
+  QVERIFY(cv::mean(dark.bgr)[0] + cv::mean(dark.bgr)[1] + cv::mean(dark.bgr)[2] < 45.0);
+  QVERIFY(cv::countNonZero(dark.depth_m > 0.0f) > 0.5 * dark.depth_m.total());
+  QVERIFY(cv::norm(normal.depth_m, dark.depth_m, cv::NORM_INF) < 1e-6);
+}
+
+void TestWorld::everyScenarioBuildsAndSteps() {
+  const std::vector<std::string> names = scenarioNames();
+  QVERIFY(names.size() >= 20);
+  RgbdFrame frame;
+  for (const std::string& name : names) {
+    SimWorld world(loadScenario(name));
+    ScriptedRobot robot(world);
+    for (int i = 0; i < 500; ++i) {
+      robot.update();
+      world.step();
+    }
+    world.renderEyeInHand(frame);
+    QVERIFY2(world.arm().q().allFinite(), name.c_str());
+    QVERIFY2(world.human().T_world_palm().translation().allFinite(), name.c_str());
+    QVERIFY2(cv::countNonZero(frame.depth_m > 0.0f) > 0, name.c_str());
+    const QJsonObject truth = groundTruthJson(world);
+    QCOMPARE(truth["scenario"].toString(), QString::fromStdString(name));
+  }
+}
+
+QTEST_GUILESS_MAIN(TestWorld)
+#include "test_world.moc"
