@@ -11,9 +11,12 @@
 namespace handover::sim {
 namespace {
 
-// Human parts never collide with each other (the forearm overlaps the palm at the wrist).
+// Human parts never collide with each other (the forearm overlaps the palm at the wrist), and
+// the kinematic ones not with the furniture either (the legs stand on the floor: a contact
+// Bullet would otherwise test every step for nothing). The palm still meets the table.
 constexpr int kHumanGroup = 128;
-constexpr int kHumanMask = collision_group::kAll & ~kHumanGroup;
+constexpr int kPalmMask = collision_group::kAll & ~kHumanGroup;
+constexpr int kHumanMask = kPalmMask & ~collision_group::kStatic;
 
 constexpr double kPalmHalfLength = 0.045;  // along the fingers (palm x)
 constexpr double kPalmHalfWidth = 0.042;   // across the knuckles (palm y)
@@ -104,6 +107,7 @@ HumanBody::HumanBody(btDynamicsWorld& world, ContactRecorder& contacts, const Hu
   BodySpec palm = partSpec(MeshShape::Box, {kPalmHalfLength, kPalmHalfWidth, kPalmHalfThickness}, body_);
   palm.kinematic = false;
   palm.mass_kg = body_.palm_mass_kg;
+  palm.collision_mask = kPalmMask;
   palm_ = std::make_unique<RigidBody>(world_, palm, T * translation({0.45, -0.15, 1.05}));
   // The arm carries the hand's weight: the spring-damper of driveHand() is all that holds it.
   palm_->bt().setFlags(palm_->bt().getFlags() | BT_DISABLE_WORLD_GRAVITY);

@@ -53,9 +53,7 @@ SimWorld::SimWorld(const Scenario& scenario, const SimWorldOptions& options)
       lighting_(lightingOf(scenario)),
       catalog_(catalogFor(scenario, options.catalog_file)),
       physics_(options.physics),
-      behaviour_(scenario, seed_),
-      depth_model_(seed_ ^ 0x6b696e656374ULL),
-      rgb_noise_(seed_ ^ 0x726762ULL) {
+      behaviour_(scenario, seed_) {
   scene_ = std::make_unique<StaticScene>(physics_.dynamics(), contacts_, scenario_.obstacle);
   arm_ = std::make_unique<SimArm>(physics_, options.arm, Eigen::Isometry3d::Identity(), seed_);
   arm_->resetJointPositions(options.arm.home_q);
@@ -132,6 +130,8 @@ void SimWorld::stepFor(double seconds) {
 Renderer& SimWorld::renderer() {
   if (!renderer_) {
     renderer_ = std::make_unique<Renderer>(640, 480);
+    depth_model_.emplace(seed_ ^ 0x6b696e656374ULL);  // "kinect"
+    rgb_noise_.emplace(seed_ ^ 0x726762ULL);          // "rgb"
     face_texture_ = renderer_->addTexture(makeFaceTexture(scenario_.human.skin_rgb));
     for (const auto& object : objects_) {
       if (object->spec().textured) {
@@ -173,8 +173,8 @@ void SimWorld::renderEyeInHand(RgbdFrame& frame) {
   // The sensor models turn the ideal images into a Kinect's: depth noise, holes, range gate.
   ideal_depth_.create(frame.depth_m.size(), CV_32FC1);
   frame.depth_m.copyTo(ideal_depth_);
-  depth_model_.apply(ideal_depth_, frame.depth_m, frame_index_);
-  rgb_noise_.apply(frame.bgr, frame_index_);
+  depth_model_->apply(ideal_depth_, frame.depth_m, frame_index_);
+  rgb_noise_->apply(frame.bgr, frame_index_);
   ++frame_index_;
 }
 

@@ -98,8 +98,9 @@ class SimWorld {
 
   std::unique_ptr<Renderer> renderer_;
   int face_texture_ = -1;
-  KinectDepthModel depth_model_;
-  RgbNoiseModel rgb_noise_;
+  // Made with the renderer: their noise tables cost ~30 ms, wasted on physics-only runs.
+  std::optional<KinectDepthModel> depth_model_;
+  std::optional<RgbNoiseModel> rgb_noise_;
   std::uint64_t frame_index_ = 0;
   std::vector<DrawItem> draw_items_;
   cv::Mat ideal_depth_;

@@ -61,6 +61,7 @@ class TestWorld : public QObject {
   void taskObjectAppearsWhereTruthSaysAndAtItsDepth();
   void faceIsDetectedAtHandoverDistances();
   void giverLetsGoAfterTheRobotGrips();
+  void neverReleasingGiverKeepsHolding();
   void sameSeedGivesIdenticalTrajectories();
   void unknownObjectIsNamedInTheError();
   void darknessKeepsDepth();
@@ -176,6 +177,20 @@ void TestWorld::giverLetsGoAfterTheRobotGrips() {
   world.stepFor(1.0);
   QVERIFY(world.taskObject().T_world_object().translation().z() > kTableTopZ);
   QVERIFY(world.human().held() == nullptr);
+}
+
+void TestWorld::neverReleasingGiverKeepsHolding() {
+  SimWorld world(loadScenario("never-releases"));
+  ScriptedRobot robot(world);
+  double gripped_at = -1.0;
+  while (world.time_s() < 20.0 && (gripped_at < 0.0 || world.time_s() < gripped_at + 6.0)) {
+    // Once gripped, the robot holds still: the human keeps holding, whatever the grip force.
+    if (gripped_at < 0.0) robot.update();
+    world.step();
+    if (gripped_at < 0.0 && world.arm().gripperForce() > 5.0) gripped_at = world.time_s();
+  }
+  QVERIFY(gripped_at > 0.0);
+  QVERIFY(world.human().held() == &world.taskObject());
 }
 
 void TestWorld::sameSeedGivesIdenticalTrajectories() {
