@@ -61,7 +61,6 @@ Run run(const std::string& scenario_name, double seconds, bool camera) {
   RgbdFrame frame;
   if (camera) world.renderEyeInHand(frame);  // context, textures, first-touch buffers: not timed
   Run r;
-  const int steps_per_frame = static_cast<int>(std::lround(1.0 / 30.0 / world.dt_s()));
   const int steps_per_window = static_cast<int>(std::lround(1.0 / world.dt_s()));
   std::vector<double> window_steps;
   int step = 0;
@@ -73,7 +72,7 @@ Run run(const std::string& scenario_name, double seconds, bool camera) {
     world.step();
     window_steps.push_back(since(t0) * 1e6);
     ++step;
-    if (camera && step % steps_per_frame == 0) {
+    if (camera && world.cameraFrameDue()) {
       const auto f0 = Clock::now();
       world.renderEyeInHand(frame);
       r.frame_ms.push_back(since(f0) * 1e3);

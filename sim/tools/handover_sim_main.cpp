@@ -81,9 +81,8 @@ int main(int argc, char** argv) {
                 scenario.lighting.c_str(), scenario.description.c_str());
 
     RgbdFrame eye, overview;
-    const double camera_period = 1.0 / 30.0;
     const double dump_period = 1.0 / dump_hz;
-    double next_camera = 0.0, next_dump = 0.0;
+    double next_dump = 0.0;
     int frames = 0, dumped = 0;
     std::string_view last_stage, last_activity;
     const SimObject* last_held = world.human().held();
@@ -103,8 +102,7 @@ int main(int argc, char** argv) {
         last_held = world.human().held();
         std::printf("%7.3f s  human %s\n", t, last_held ? ("takes " + last_held->spec().name).c_str() : "lets go");
       }
-      if (dump && t + 1e-9 >= next_camera) {
-        next_camera += camera_period;
+      if (dump && world.cameraFrameDue()) {
         world.renderEyeInHand(eye);
         ++frames;
         if (t + 1e-9 >= next_dump) {

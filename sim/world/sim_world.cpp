@@ -53,7 +53,9 @@ SimWorld::SimWorld(const Scenario& scenario, const SimWorldOptions& options)
       lighting_(lightingOf(scenario)),
       catalog_(catalogFor(scenario, options.catalog_file)),
       physics_(options.physics),
-      behaviour_(scenario, seed_) {
+      behaviour_(scenario, seed_),
+      camera_period_s_(1.0 / options.camera_rate_hz) {
+  if (!(options.camera_rate_hz > 0.0)) throw std::invalid_argument("camera_rate_hz must be > 0");
   scene_ = std::make_unique<StaticScene>(physics_.dynamics(), contacts_, scenario_.obstacle);
   arm_ = std::make_unique<SimArm>(physics_, options.arm, Eigen::Isometry3d::Identity(), seed_);
   arm_->resetJointPositions(options.arm.home_q);
@@ -120,6 +122,15 @@ void SimWorld::step() {
   physics_.step();
   arm_->postStep();
   contacts_.record(*physics_.dynamics().getDispatcher(), time_s(), dt);
+  ++steps_;
+}
+
+bool SimWorld::cameraFrameDue() const {
+  // Counted in steps, not by comparing accumulated times, so the schedule is exact: frame k is
+  // due at the first step at or after k camera periods.
+  const double dt = dt_s();
+  const auto frame_of = [&](long step) { return static_cast<long>(std::floor(step * dt / camera_period_s_ + 1e-9)); };
+  return steps_ == 0 || frame_of(steps_) != frame_of(steps_ - 1);
 }
 
 void SimWorld::stepFor(double seconds) {

@@ -30,7 +30,8 @@ struct SimWorldOptions {
   PhysicsSettings physics;
   ArmParams arm;
   HumanBodyParams human;
-  int table_objects = 4;  ///< Besides the task object, how many catalogue objects lie on the table.
+  int table_objects = 4;
+  double camera_rate_hz = 30.0;  ///< Kinect v1 frame rate.  ///< Besides the task object, how many catalogue objects lie on the table.
   std::filesystem::path catalog_file = resourceDir() / "objects.json";
 };
 
@@ -62,6 +63,8 @@ class SimWorld {
   BulletWorld& physics() { return physics_; }
   const StaticScene& scene() const { return *scene_; }
 
+  /// True once per camera period (30 Hz): the step after which a real camera would deliver.
+  bool cameraFrameDue() const;
   /// Eye-in-hand RGB-D frame with the Kinect sensor models applied; buffers are reused.
   void renderEyeInHand(RgbdFrame& frame);
   /// The same camera without sensor noise: what tests compare against.
@@ -102,6 +105,8 @@ class SimWorld {
   std::optional<KinectDepthModel> depth_model_;
   std::optional<RgbNoiseModel> rgb_noise_;
   std::uint64_t frame_index_ = 0;
+  double camera_period_s_;
+  long steps_ = 0;
   std::vector<DrawItem> draw_items_;
   cv::Mat ideal_depth_;
 };

@@ -1,5 +1,6 @@
 // The assembled world against its own ground truth: forces a person would feel, what the
 // cameras see, the human's reactions to the robot, and determinism.
+#include <QJsonArray>
 #include <QTest>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
@@ -66,6 +67,8 @@ class TestWorld : public QObject {
   void unknownObjectIsNamedInTheError();
   void darknessKeepsDepth();
   void everyScenarioBuildsAndSteps();
+  void cameraRunsAtThirtyHertz();
+  void groundTruthSaysWhoTouchesWhom();
 };
 
 void TestWorld::pushingThePalmReadsTheForce() {
@@ -268,6 +271,36 @@ void TestWorld::everyScenarioBuildsAndSteps() {
     const QJsonObject truth = groundTruthJson(world);
     QCOMPARE(truth["scenario"].toString(), QString::fromStdString(name));
   }
+}
+
+void TestWorld::cameraRunsAtThirtyHertz() {
+  SimWorld world(loadScenario("natural-giver"));
+  int frames = 0;
+  for (int i = 0; i < 3000; ++i) {
+    world.step();
+    if (world.cameraFrameDue()) ++frames;
+  }
+  QCOMPARE(frames, 90);
+}
+
+void TestWorld::groundTruthSaysWhoTouchesWhom() {
+  SimWorld world(loadScenario("natural-giver"));
+  world.stepFor(0.5);
+  const QJsonObject truth = groundTruthJson(world);
+  QCOMPARE(truth["human"].toObject()["holds_object_id"].toInt(), world.taskObject().spec().id);
+  bool object_on_table = false;
+  for (const QJsonValue& c : truth["contacts"].toArray()) {
+    const QString a = c["a"].toString(), b = c["b"].toString();
+    if ((a == "table" && b.startsWith("object:")) || (b == "table" && a.startsWith("object:"))) {
+      object_on_table = true;
+      // Resting weight: ~m·g for objects of the catalogue (0.05–1 kg).
+      QVERIFY(c["force_n"].toDouble() > 0.3 && c["force_n"].toDouble() < 10.0);
+    }
+  }
+  QVERIFY(object_on_table);
+  const QJsonArray tcp = truth["robot"].toObject()["T_world_tcp"].toObject()["p"].toArray();
+  QCOMPARE(tcp.size(), 3);
+  QVERIFY(std::abs(tcp[0].toDouble() - world.arm().T_world_tcp().translation().x()) < 1e-12);
 }
 
 QTEST_GUILESS_MAIN(TestWorld)
