@@ -43,15 +43,16 @@ void pinToOneCore() {
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(0, &set);
-  if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("sched_setaffinity");
+  if (sched_setaffinity(0, sizeof set, &set) != 0)
+    std::perror("sched_setaffinity");
   // llvmpipe's rasteriser threads would otherwise spread over the other cores.
   setenv("LP_NUM_THREADS", "1", 0);
 }
 
 struct Run {
-  std::vector<double> step_us;     // per 1 ms step, medians of 1 s windows
-  std::vector<double> frame_ms;    // per rendered frame
-  std::vector<double> rtf;         // real-time factor per simulated second
+  std::vector<double> step_us;   // per 1 ms step, medians of 1 s windows
+  std::vector<double> frame_ms;  // per rendered frame
+  std::vector<double> rtf;       // real-time factor per simulated second
 };
 
 Run run(const std::string& scenario_name, double seconds, bool camera) {
@@ -59,7 +60,8 @@ Run run(const std::string& scenario_name, double seconds, bool camera) {
   SimWorld world(scenario);
   ScriptedRobot robot(world);
   RgbdFrame frame;
-  if (camera) world.renderEyeInHand(frame);  // context, textures, first-touch buffers: not timed
+  if (camera)
+    world.renderEyeInHand(frame);  // context, textures, first-touch buffers: not timed
   Run r;
   const int steps_per_window = static_cast<int>(std::lround(1.0 / world.dt_s()));
   std::vector<double> window_steps;
@@ -106,19 +108,25 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (one_core) pinToOneCore();
+  if (one_core)
+    pinToOneCore();
   try {
     const Run physics = run(scenario, seconds, false);
     const Run full = run(scenario, seconds, true);
     std::printf("bench_sim: scenario %s, %.0f s simulated, %s\n", scenario.c_str(), seconds,
                 one_core ? "pinned to one core (LP_NUM_THREADS=1)" : "all cores");
-    std::printf("  physics step (1 ms, scripted robot, human, objects): median %.1f us  (target <= 50)\n",
-                median(physics.step_us));
-    std::printf("  physics-only real-time factor:                       median %.1fx\n", median(physics.rtf));
-    std::printf("  eye-in-hand RGB-D frame (render + read-back + Kinect models): median %.2f ms, p90 %.2f ms  (target <= 4)\n",
-                median(full.frame_ms), percentile(full.frame_ms, 0.9));
-    std::printf("  real-time factor with the camera at 30 Hz:           median %.1fx  (target >= 8)\n",
-                median(full.rtf));
+    std::printf(
+        "  physics step (1 ms, scripted robot, human, objects): median %.1f us  (target <= 50)\n",
+        median(physics.step_us));
+    std::printf("  physics-only real-time factor:                       median %.1fx\n",
+                median(physics.rtf));
+    std::printf(
+        "  eye-in-hand RGB-D frame (render + read-back + Kinect models): median %.2f ms, p90 %.2f "
+        "ms  (target <= 4)\n",
+        median(full.frame_ms), percentile(full.frame_ms, 0.9));
+    std::printf(
+        "  real-time factor with the camera at 30 Hz:           median %.1fx  (target >= 8)\n",
+        median(full.rtf));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sim: %s\n", e.what());
     return 1;

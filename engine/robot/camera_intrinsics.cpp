@@ -14,6 +14,8 @@ bool CameraIntrinsics::contains(const Eigen::Vector2d& uv) const {
   return uv.x() >= 0.0 && uv.y() >= 0.0 && uv.x() < width && uv.y() < height;
 }
 
-CameraIntrinsics kinectIntrinsics() { return CameraIntrinsics{}; }
+CameraIntrinsics kinectIntrinsics() {
+  return CameraIntrinsics{};
+}
 
 }  // namespace handover

@@ -229,6 +229,7 @@ void SimArm::resetJointPositions(const Vector6d& q) {
   }
   syncTransforms();
   q_hold_ = q_clamped;
+  qd_reference_.setZero();
   mode_ = Mode::Hold;
 }
 
@@ -281,6 +282,21 @@ Vector6d SimArm::limitVelocities(const Vector6d& qd_wanted) const {
   return qd;
 }
 
+Vector6d SimArm::limitAcceleration(const Vector6d& qd_wanted) const {
+  // One scale for the whole change keeps the joints' velocity changes proportional, so a tcp
+  // twist changes direction along a straight line in joint-velocity space.
+  const double dt = world_.settings().dt_s;
+  const Vector6d change = qd_wanted - qd_reference_;
+  double scale = 1.0;
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    const double max_change = params_.joints[static_cast<std::size_t>(i)].max_accel_rad_s2 * dt;
+    if (std::abs(change(i)) > max_change) {
+      scale = std::min(scale, max_change / std::abs(change(i)));
+    }
+  }
+  return qd_reference_ + scale * change;
+}
+
 void SimArm::preStep() {
   const double dt = world_.settings().dt_s;
   Vector6d qd_target = Vector6d::Zero();
@@ -308,7 +324,8 @@ void SimArm::preStep() {
       break;
     }
   }
-  qd_target = limitVelocities(qd_target);
+  qd_target = limitVelocities(limitAcceleration(qd_target));
+  qd_reference_ = qd_target;
   for (int i = 0; i < kNumArmJoints; ++i) {
     btMultiBodyJointMotor* motor = joint_motors_[static_cast<std::size_t>(i)];
     motor->setVelocityTarget(qd_target(i));

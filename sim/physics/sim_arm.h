@@ -54,6 +54,10 @@ class SimArm {
   void resetGripperWidth(double width_m);
 
   /// Joint velocities, clamped to each joint's max speed and slowed to stop at the limits.
+  /// Every command (also tcp twists and the protective stop) is reached with bounded joint
+  /// accelerations (JointSpec::max_accel_rad_s2, all joints scaled together so the direction
+  /// of motion is kept), as a real controller ramps: a velocity step in one 1 ms physics step
+  /// would put ~100 N of inertial force per 0.1 m/s on the wrist sensor.
   void commandJointVelocities(const Vector6d& qd);
   /// Tcp twist [v; ω] in world, resolved every step with the true Jacobian (damped least
   /// squares), scaled down as a whole if a joint would exceed its speed. For scripted motion in
@@ -110,6 +114,7 @@ class SimArm {
   Eigen::Isometry3d T_world_joint(int link) const;  // link's joint frame (not its COM frame)
   void syncTransforms();
   Vector6d limitVelocities(const Vector6d& qd_wanted) const;
+  Vector6d limitAcceleration(const Vector6d& qd_wanted) const;
   Wrench readSensor() const;
 
   BulletWorld& world_;
@@ -123,6 +128,7 @@ class SimArm {
   Vector6d qd_command_ = Vector6d::Zero();
   Twist twist_command_ = Twist::Zero();
   Vector6d q_hold_ = Vector6d::Zero();
+  Vector6d qd_reference_ = Vector6d::Zero();  // last velocity sent to the joint motors
   double gripper_target_width_m_ = 0.0;
   double gripper_max_force_n_ = 0.0;
 

@@ -10,6 +10,9 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "sim/render/egl_context.h"
 #include "sim/render/gl_program.h"
@@ -253,6 +256,10 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
                       const Eigen::Isometry3d& T_world_camera, const Lighting& light,
                       cv::Mat& bgr_out, cv::Mat& depth_out) {
   Impl& s = *impl_;
+  static const bool prof = std::getenv("RPROF") != nullptr;
+  static double acc[5] = {}; static int nf = 0;
+  auto tnow = [] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  double t0 = tnow();
   if (K.width <= 0 || K.height <= 0 || K.width > s.max_width || K.height > s.max_height) {
     throw RenderError("Renderer::render: image " + std::to_string(K.width) + "x" +
                       std::to_string(K.height) + " outside 1x1.." + std::to_string(s.max_width) +
@@ -317,6 +324,7 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
     s.groups.push_back({(b % 6) / 2, b % 2, b < 6 ? 1 : 0, begin, s.instances.size()});
   }
 
+  double t1 = tnow();
   glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
   glViewport(0, 0, K.width, K.height);
   glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -369,6 +377,9 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
     glBindVertexArray(0);
   }
 
+  double t2 = tnow();
+  if (prof) glFinish();
+  double t3 = tnow();
   bgr_out.create(K.height, K.width, CV_8UC3);
   depth_out.create(K.height, K.width, CV_32FC1);
   // GL_BGR straight into the cv::Mat: measured as fast as RGBA read-back (+ cvtColor) and it
@@ -376,11 +387,20 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
   glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(bgr_out.step1() / 3));
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, K.width, K.height, GL_BGR, GL_UNSIGNED_BYTE, bgr_out.data);
+  double t4 = tnow();
   glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(depth_out.step1()));
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, K.width, K.height, GL_RED, GL_FLOAT, depth_out.data);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   checkGl("Renderer::render");
+  double t5 = tnow();
+  if (prof) {
+    acc[0] += t1 - t0; acc[1] += t2 - t1; acc[2] += t3 - t2; acc[3] += t4 - t3; acc[4] += t5 - t4;
+    if (++nf == 100) {
+      std::fprintf(stderr, "prep %.3f submit %.3f raster %.3f read_bgr %.3f read_depth %.3f\n", acc[0] / nf, acc[1] / nf, acc[2] / nf, acc[3] / nf, acc[4] / nf);
+      nf = 0; for (double& a : acc) a = 0;
+    }
+  }
 }
 
 }  // namespace handover::sim

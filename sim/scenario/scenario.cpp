@@ -1,5 +1,4 @@
 #include "sim/scenario/scenario.h"
-#include "sim/world/scene_layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include "sim/scenario/behaviour_json.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/strict_json.h"
+#include "sim/world/scene_layout.h"
 
 namespace handover::sim {
 

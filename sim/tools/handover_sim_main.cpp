@@ -30,10 +30,12 @@ namespace {
 }
 
 double positiveNumber(const QCommandLineParser& args, const char* name, double fallback) {
-  if (!args.isSet(name)) return fallback;
+  if (!args.isSet(name))
+    return fallback;
   bool ok = false;
   const double v = args.value(name).toDouble(&ok);
-  if (!ok || !(v > 0.0)) badInput(QString("--%1: expected a positive number, got '%2'").arg(name, args.value(name)));
+  if (!ok || !(v > 0.0))
+    badInput(QString("--%1: expected a positive number, got '%2'").arg(name, args.value(name)));
   return v;
 }
 
@@ -54,10 +56,12 @@ int main(int argc, char** argv) {
       {"list", "List the scenario names and exit."},
   });
   args.process(app);
-  if (!args.positionalArguments().isEmpty()) badInput("unexpected argument '" + args.positionalArguments().first() + "'");
+  if (!args.positionalArguments().isEmpty())
+    badInput("unexpected argument '" + args.positionalArguments().first() + "'");
 
   if (args.isSet("list")) {
-    for (const std::string& name : scenarioNames()) std::printf("%s\n", name.c_str());
+    for (const std::string& name : scenarioNames())
+      std::printf("%s\n", name.c_str());
     return 0;
   }
 
@@ -67,18 +71,21 @@ int main(int argc, char** argv) {
     if (args.isSet("seed")) {
       bool ok = false;
       options.seed = args.value("seed").toULongLong(&ok);
-      if (!ok) badInput("--seed: expected a non-negative integer, got '" + args.value("seed") + "'");
+      if (!ok)
+        badInput("--seed: expected a non-negative integer, got '" + args.value("seed") + "'");
     }
     const double seconds = positiveNumber(args, "seconds", scenario.duration_s);
     const double dump_hz = positiveNumber(args, "dump-hz", 5.0);
     std::optional<FrameDump> dump;
-    if (args.isSet("dump")) dump.emplace(args.value("dump").toStdString());
+    if (args.isSet("dump"))
+      dump.emplace(args.value("dump").toStdString());
 
     SimWorld world(scenario, options);
     ScriptedRobot robot(world);
     std::printf("scenario %s (seed %llu, %s, lighting %s): %s\n", scenario.name.c_str(),
-                static_cast<unsigned long long>(world.seed()), std::string(taskName(scenario.task)).c_str(),
-                scenario.lighting.c_str(), scenario.description.c_str());
+                static_cast<unsigned long long>(world.seed()),
+                std::string(taskName(scenario.task)).c_str(), scenario.lighting.c_str(),
+                scenario.description.c_str());
 
     RgbdFrame eye, overview;
     const double dump_period = 1.0 / dump_hz;
@@ -91,16 +98,19 @@ int main(int argc, char** argv) {
       world.step();
       const double t = world.time_s();
       if (robot.stage() != last_stage) {
-        std::printf("%7.3f s  robot: %.*s\n", t, static_cast<int>(robot.stage().size()), robot.stage().data());
+        std::printf("%7.3f s  robot: %.*s\n", t, static_cast<int>(robot.stage().size()),
+                    robot.stage().data());
         last_stage = robot.stage();
       }
       if (world.humanIntent().activity != last_activity) {
         last_activity = world.humanIntent().activity;
-        std::printf("%7.3f s  human: %.*s\n", t, static_cast<int>(last_activity.size()), last_activity.data());
+        std::printf("%7.3f s  human: %.*s\n", t, static_cast<int>(last_activity.size()),
+                    last_activity.data());
       }
       if (world.human().held() != last_held) {
         last_held = world.human().held();
-        std::printf("%7.3f s  human %s\n", t, last_held ? ("takes " + last_held->spec().name).c_str() : "lets go");
+        std::printf("%7.3f s  human %s\n", t,
+                    last_held ? ("takes " + last_held->spec().name).c_str() : "lets go");
       }
       if (dump && world.cameraFrameDue()) {
         world.renderEyeInHand(eye);
@@ -116,10 +126,15 @@ int main(int argc, char** argv) {
       }
     }
     const QJsonObject truth = groundTruthJson(world);
-    std::printf("%7.3f s  end: tcp at %s, max contact force on the human %.1f N, %d frames rendered, %d dumped%s%s\n",
-                world.time_s(), QJsonDocument(truth["robot"].toObject()["T_world_tcp"].toObject()["p"].toArray()).toJson(QJsonDocument::Compact).constData(),
-                world.contacts().maxHumanContactForce(), frames, dumped, dump ? " to " : "",
-                dump ? dump->dir().c_str() : "");
+    std::printf(
+        "%7.3f s  end: tcp at %s, max contact force on the human %.1f N, %d frames rendered, %d "
+        "dumped%s%s\n",
+        world.time_s(),
+        QJsonDocument(truth["robot"].toObject()["T_world_tcp"].toObject()["p"].toArray())
+            .toJson(QJsonDocument::Compact)
+            .constData(),
+        world.contacts().maxHumanContactForce(), frames, dumped, dump ? " to " : "",
+        dump ? dump->dir().c_str() : "");
     if (dump) {
       QJsonObject summary{{"scenario", QString::fromStdString(scenario.name)},
                           {"seconds", world.time_s()},

@@ -22,7 +22,9 @@ void ContactRecorder::tag(const btCollisionObject* object, BodyTag tag) {
   tags_[object] = std::move(tag);
 }
 
-void ContactRecorder::untag(const btCollisionObject* object) { tags_.erase(object); }
+void ContactRecorder::untag(const btCollisionObject* object) {
+  tags_.erase(object);
+}
 
 const BodyTag* ContactRecorder::tagOf(const btCollisionObject* object) const {
   const auto it = tags_.find(object);
@@ -39,12 +41,14 @@ void ContactRecorder::record(btDispatcher& dispatcher, double t_s, double dt_s) 
     int touching_points = 0;
     for (int p = 0; p < m->getNumContacts(); ++p) {
       const btManifoldPoint& pt = m->getContactPoint(p);
-      if (pt.getDistance() > 1e-3) continue;  // speculative point, not touching yet
+      if (pt.getDistance() > 1e-3)
+        continue;  // speculative point, not touching yet
       impulse += pt.getAppliedImpulse();
       point += 0.5 * (toEigen(pt.getPositionWorldOnA()) + toEigen(pt.getPositionWorldOnB()));
       ++touching_points;
     }
-    if (touching_points == 0) continue;
+    if (touching_points == 0)
+      continue;
     Contact c;
     c.object_a = m->getBody0();
     c.object_b = m->getBody1();

@@ -10,7 +10,8 @@ namespace {
 template <typename Vector>
 QJsonArray array(const Vector& v) {
   QJsonArray a;
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.append(static_cast<double>(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    a.append(static_cast<double>(v[i]));
   return a;
 }
 
@@ -43,7 +44,8 @@ QJsonObject groundTruthJson(const SimWorld& world) {
   const HumanBody& human = world.human();
   const HumanIntent& intent = world.humanIntent();
   QJsonObject human_json{
-      {"activity", QString::fromUtf8(intent.activity.data(), static_cast<qsizetype>(intent.activity.size()))},
+      {"activity",
+       QString::fromUtf8(intent.activity.data(), static_cast<qsizetype>(intent.activity.size()))},
       {"T_world_human", poseJson(human.T_world_human())},
       {"T_world_palm", poseJson(human.T_world_palm())},
       {"T_world_head", poseJson(human.T_world_head())},
@@ -62,14 +64,15 @@ QJsonObject groundTruthJson(const SimWorld& world) {
                                {"T_world_object", poseJson(object->T_world_object())}});
   }
   QJsonArray contacts;
-  for (const Contact& c : world.contacts().current()) contacts.append(contactJson(c));
+  for (const Contact& c : world.contacts().current())
+    contacts.append(contactJson(c));
 
   // Where the task object is for the eye-in-hand camera: the reference for vision tests.
   const Eigen::Vector3d p_camera =
       arm.T_world_camera().inverse() * world.taskObject().T_world_object().translation();
-  QJsonObject task_object{{"id", world.taskObject().spec().id},
-                          {"p_camera", array(p_camera)}};
-  if (p_camera.z() > 0) task_object["pixel"] = array(kinectIntrinsics().project(p_camera));
+  QJsonObject task_object{{"id", world.taskObject().spec().id}, {"p_camera", array(p_camera)}};
+  if (p_camera.z() > 0)
+    task_object["pixel"] = array(kinectIntrinsics().project(p_camera));
 
   return {{"t_s", world.time_s()},
           {"scenario", QString::fromStdString(world.scenario().name)},

@@ -2,9 +2,8 @@
 // The simulator's ground truth as JSON: true poses, who touches whom and how hard, what the
 // human holds and does. Tests and metrics read it; the engine never does.
 
-#include <QJsonObject>
-
 #include <Eigen/Geometry>
+#include <QJsonObject>
 
 namespace handover::sim {
 

@@ -53,7 +53,8 @@ Eigen::Vector3d elbowFor(const Eigen::Vector3d& shoulder, const Eigen::Vector3d&
   const Eigen::Vector3d u = to_wrist.normalized();
   const double cos_alpha = std::clamp((a * a + d * d - b * b) / (2.0 * a * d), -1.0, 1.0);
   Eigen::Vector3d n = pole - pole.dot(u) * u;
-  if (n.norm() < 1e-6) n = u.unitOrthogonal();
+  if (n.norm() < 1e-6)
+    n = u.unitOrthogonal();
   n.normalize();
   return shoulder + a * cos_alpha * u + a * std::sqrt(1.0 - cos_alpha * cos_alpha) * n;
 }
@@ -90,10 +91,12 @@ HumanBody::HumanBody(btDynamicsWorld& world, ContactRecorder& contacts, const Hu
     : world_(world), contacts_(contacts), params_(params), body_(body), arm_(params.active_arm) {
   const Eigen::Isometry3d& T = params_.T_world_human;
   auto part = [&](MeshShape shape, const Eigen::Vector3d& scale, const Eigen::Vector3d& p_human) {
-    return std::make_unique<RigidBody>(world_, partSpec(shape, scale, body_), T * translation(p_human));
+    return std::make_unique<RigidBody>(world_, partSpec(shape, scale, body_),
+                                       T * translation(p_human));
   };
   legs_ = part(MeshShape::Box, {0.10, 0.17, kHipHeight / 2}, {0, 0, kHipHeight / 2});
-  torso_ = part(MeshShape::Box, {0.11, 0.20, kTorsoHalfHeight}, {0, 0, kHipHeight + kTorsoHalfHeight});
+  torso_ =
+      part(MeshShape::Box, {0.11, 0.20, kTorsoHalfHeight}, {0, 0, kHipHeight + kTorsoHalfHeight});
   neck_ = part(MeshShape::Cylinder, {0.05, 0.05, 0.05}, {0, 0, 1.50});
   head_ = part(MeshShape::Sphere, {kHeadRadius, kHeadRadius, kHeadRadius}, {0, 0, kHeadHeight});
   const Eigen::Vector3d upper_scale{kUpperArmRadius, kUpperArmRadius, human::kUpperArm_m / 2};
@@ -102,9 +105,11 @@ HumanBody::HumanBody(btDynamicsWorld& world, ContactRecorder& contacts, const Hu
   forearm_ = part(MeshShape::Cylinder, fore_scale, {0.2, 0, 1.0});
   rest_upper_arm_ = part(MeshShape::Cylinder, upper_scale, {0, 0.25, 1.2});
   rest_forearm_ = part(MeshShape::Cylinder, fore_scale, {0.05, 0.25, 0.9});
-  rest_hand_ = part(MeshShape::Box, {kPalmHalfLength, kPalmHalfThickness, kPalmHalfWidth}, {0.1, 0.25, 0.75});
+  rest_hand_ = part(MeshShape::Box, {kPalmHalfLength, kPalmHalfThickness, kPalmHalfWidth},
+                    {0.1, 0.25, 0.75});
 
-  BodySpec palm = partSpec(MeshShape::Box, {kPalmHalfLength, kPalmHalfWidth, kPalmHalfThickness}, body_);
+  BodySpec palm =
+      partSpec(MeshShape::Box, {kPalmHalfLength, kPalmHalfWidth, kPalmHalfThickness}, body_);
   palm.kinematic = false;
   palm.mass_kg = body_.palm_mass_kg;
   palm.collision_mask = kPalmMask;
@@ -134,9 +139,9 @@ HumanBody::HumanBody(btDynamicsWorld& world, ContactRecorder& contacts, const Hu
 
 HumanBody::~HumanBody() {
   release();
-  for (RigidBody* part : {legs_.get(), torso_.get(), neck_.get(), head_.get(), upper_arm_.get(),
-                          forearm_.get(), rest_upper_arm_.get(), rest_forearm_.get(),
-                          rest_hand_.get(), palm_.get()}) {
+  for (RigidBody* part :
+       {legs_.get(), torso_.get(), neck_.get(), head_.get(), upper_arm_.get(), forearm_.get(),
+        rest_upper_arm_.get(), rest_forearm_.get(), rest_hand_.get(), palm_.get()}) {
     contacts_.untag(&part->bt());
   }
 }
@@ -173,10 +178,9 @@ void HumanBody::startHolding(SimObject& object, const HumanIntent& intent) {
 
 void HumanBody::attach(SimObject& object) {
   held_ = &object;
-  const Eigen::Isometry3d T_object_palm =
-      object.T_world_object().inverse() * palm_->T_world_body();
-  grip_ = std::make_unique<btFixedConstraint>(palm_->bt(), object.body().bt(),
-                                              btTransform::getIdentity(), toBtTransform(T_object_palm));
+  const Eigen::Isometry3d T_object_palm = object.T_world_object().inverse() * palm_->T_world_body();
+  grip_ = std::make_unique<btFixedConstraint>(
+      palm_->bt(), object.body().bt(), btTransform::getIdentity(), toBtTransform(T_object_palm));
   // Bullet compares per-row impulses with this; rows are solved once per fixed step.
   grip_->setBreakingImpulseThreshold(body_.grip_strength_n * dt_s_);
   world_.addConstraint(grip_.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
@@ -188,7 +192,8 @@ void HumanBody::release() {
     world_.removeConstraint(grip_.get());
     grip_.reset();
   }
-  if (held_ != nullptr) held_->body().bt().activate(true);
+  if (held_ != nullptr)
+    held_->body().bt().activate(true);
   held_ = nullptr;
 }
 
@@ -202,7 +207,8 @@ void HumanBody::applyIntent(const HumanIntent& intent, double dt_s,
   const double max_step = dt_s / human::kFingerMotionTime_s;
   closure_ += std::clamp(intent.closure - closure_, -max_step, max_step);
 
-  if (held_ != nullptr && (!intent.grip || !grip_->isEnabled())) release();
+  if (held_ != nullptr && (!intent.grip || !grip_->isEnabled()))
+    release();
   if (held_ == nullptr && intent.grip && closure_ >= 0.6) {
     for (SimObject* object : objects) {
       if (contacts_.touching(&palm_->bt(), object->collider())) {
@@ -248,7 +254,8 @@ void HumanBody::driveHand() {
 void HumanBody::poseKinematicParts(const HumanIntent& intent) {
   const Eigen::Isometry3d& T = params_.T_world_human;
   const Eigen::Vector3d lean(intent.torso_lean_m, 0, 0);
-  torso_->setKinematicPose(T * translation(Eigen::Vector3d(0, 0, kHipHeight + kTorsoHalfHeight) + lean));
+  torso_->setKinematicPose(
+      T * translation(Eigen::Vector3d(0, 0, kHipHeight + kTorsoHalfHeight) + lean));
   neck_->setKinematicPose(T * translation(Eigen::Vector3d(0, 0, 1.50) + lean));
   Eigen::Isometry3d T_human_head = translation(Eigen::Vector3d(0, 0, kHeadHeight) + lean);
   T_human_head.linear() =
@@ -280,7 +287,8 @@ HumanSenses HumanBody::senses(std::span<SimObject* const> objects,
                               std::span<const btCollisionObject* const> robot_fingers) const {
   HumanSenses s;
   for (const SimObject* object : objects) {
-    if (contacts_.touching(&palm_->bt(), object->collider())) s.object_touches_palm = true;
+    if (contacts_.touching(&palm_->bt(), object->collider()))
+      s.object_touches_palm = true;
   }
   s.holds_object = held_ != nullptr;
   if (held_ != nullptr && robot_fingers.size() == 2) {
@@ -296,7 +304,9 @@ HumanSenses HumanBody::senses(std::span<SimObject* const> objects,
   return s;
 }
 
-Eigen::Isometry3d HumanBody::T_world_head() const { return head_->T_world_body(); }
+Eigen::Isometry3d HumanBody::T_world_head() const {
+  return head_->T_world_body();
+}
 
 Eigen::Isometry3d HumanBody::T_world_face() const {
   // The face plate sits on the front of the head, facing where the head looks (human +x).

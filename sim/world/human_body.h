@@ -13,8 +13,8 @@
 #include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
 
 #include <memory>
-#include <span>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "sim/scenario/human_intent.h"
@@ -88,7 +88,7 @@ class HumanBody {
   Arm arm_;
 
   std::unique_ptr<RigidBody> legs_, torso_, head_, neck_;
-  std::unique_ptr<RigidBody> upper_arm_, forearm_;          // active arm
+  std::unique_ptr<RigidBody> upper_arm_, forearm_;            // active arm
   std::unique_ptr<RigidBody> rest_upper_arm_, rest_forearm_;  // the other arm hangs at the side
   std::unique_ptr<RigidBody> palm_;
   std::unique_ptr<RigidBody> rest_hand_;

@@ -41,7 +41,8 @@ void appendFinger(std::vector<DrawItem>& items, const Eigen::Isometry3d& T_world
   T1.translation() = knuckle_palm + R1 * Eigen::Vector3d(l1 / 2, 0, 0);
   Eigen::Isometry3d T2 = Eigen::Isometry3d::Identity();
   T2.linear() = R2;
-  T2.translation() = knuckle_palm + R1 * Eigen::Vector3d(l1, 0, 0) + R2 * Eigen::Vector3d(l2 / 2, 0, 0);
+  T2.translation() =
+      knuckle_palm + R1 * Eigen::Vector3d(l1, 0, 0) + R2 * Eigen::Vector3d(l2 / 2, 0, 0);
   const Eigen::Vector3d half1(l1 / 2, kFingerWidth / 2, kFingerThickness / 2);
   const Eigen::Vector3d half2(l2 / 2, kFingerWidth / 2 * 0.9, kFingerThickness / 2 * 0.9);
   items.push_back(box(T_world_palm * T1, half1, rgb));
@@ -108,8 +109,8 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
     const double front = to_robot_object.cwiseAbs().dot(half) + kFingerThickness / 2 + 0.001;
     for (int i = 0; i < 3; ++i) {
       Eigen::Isometry3d T = T_world_object;
-      T.translation() += to_robot_world * front +
-                         T_world_object.linear().col(2) * ((i - 1) * 0.024 + 0.02);
+      T.translation() +=
+          to_robot_world * front + T_world_object.linear().col(2) * ((i - 1) * 0.024 + 0.02);
       items.push_back(box(T, {kFingerThickness / 2, half.y() * 0.9, kFingerWidth / 2}, hand));
       items.back().T_world_body.linear() = params_.T_world_human.linear();
     }

@@ -23,11 +23,13 @@ std::unique_ptr<btCollisionShape> makeShape(const BodySpec& spec) {
 
 }  // namespace
 
-RigidBody::RigidBody(btDynamicsWorld& world, const BodySpec& spec, const Eigen::Isometry3d& T_world_body)
+RigidBody::RigidBody(btDynamicsWorld& world, const BodySpec& spec,
+                     const Eigen::Isometry3d& T_world_body)
     : world_(world), spec_(spec), shape_(makeShape(spec)) {
   btVector3 inertia(0, 0, 0);
   const bool dynamic = spec.mass_kg > 0.0 && !spec.kinematic;
-  if (dynamic) shape_->calculateLocalInertia(spec.mass_kg, inertia);
+  if (dynamic)
+    shape_->calculateLocalInertia(spec.mass_kg, inertia);
   btRigidBody::btRigidBodyConstructionInfo info(dynamic ? spec.mass_kg : 0.0, nullptr, shape_.get(),
                                                 inertia);
   info.m_startWorldTransform = toBtTransform(T_world_body);
@@ -45,11 +47,17 @@ RigidBody::RigidBody(btDynamicsWorld& world, const BodySpec& spec, const Eigen::
   world_.addRigidBody(body_.get(), spec.collision_group, spec.collision_mask);
 }
 
-RigidBody::~RigidBody() { world_.removeRigidBody(body_.get()); }
+RigidBody::~RigidBody() {
+  world_.removeRigidBody(body_.get());
+}
 
-Eigen::Isometry3d RigidBody::T_world_body() const { return toEigen(body_->getWorldTransform()); }
+Eigen::Isometry3d RigidBody::T_world_body() const {
+  return toEigen(body_->getWorldTransform());
+}
 
-Eigen::Vector3d RigidBody::linearVelocity() const { return toEigen(body_->getLinearVelocity()); }
+Eigen::Vector3d RigidBody::linearVelocity() const {
+  return toEigen(body_->getLinearVelocity());
+}
 
 void RigidBody::setKinematicPose(const Eigen::Isometry3d& T_world_body) {
   // Only the world transform: Bullet's saveKinematicState derives the body's velocity from the

@@ -14,9 +14,10 @@ namespace handover::sim {
 
 struct BodySpec {
   MeshShape shape = MeshShape::Box;
-  Eigen::Vector3d scale{0.05, 0.05, 0.05};  ///< As DrawItem::scale: half-extents / radii / half-height.
-  double mass_kg = 0.0;                     ///< 0 for static or kinematic bodies.
-  bool kinematic = false;                   ///< Moved by pose, not by forces (still pushes others).
+  Eigen::Vector3d scale{0.05, 0.05,
+                        0.05};  ///< As DrawItem::scale: half-extents / radii / half-height.
+  double mass_kg = 0.0;         ///< 0 for static or kinematic bodies.
+  bool kinematic = false;       ///< Moved by pose, not by forces (still pushes others).
   double friction = 0.8;
   double rolling_friction = 0.0;
   /// Soft contact for bodies a robot may press into (the human): stiffness per contact point.

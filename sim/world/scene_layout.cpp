@@ -16,20 +16,25 @@ const std::array<Place, 3> kPlaces{{
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](char x, char y) {
-    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+    return std::tolower(static_cast<unsigned char>(x)) ==
+           std::tolower(static_cast<unsigned char>(y));
   });
 }
 
 }  // namespace
 
-std::span<const Place> places() { return kPlaces; }
+std::span<const Place> places() {
+  return kPlaces;
+}
 
 const Place* findPlace(std::string_view id_or_name) {
   int id = 0;
-  const auto [end, ec] = std::from_chars(id_or_name.data(), id_or_name.data() + id_or_name.size(), id);
+  const auto [end, ec] =
+      std::from_chars(id_or_name.data(), id_or_name.data() + id_or_name.size(), id);
   const bool is_id = ec == std::errc{} && end == id_or_name.data() + id_or_name.size();
   for (const Place& p : kPlaces) {
-    if (is_id ? p.id == id : equalsIgnoreCase(p.name, id_or_name)) return &p;
+    if (is_id ? p.id == id : equalsIgnoreCase(p.name, id_or_name))
+      return &p;
   }
   return nullptr;
 }

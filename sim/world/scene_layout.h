@@ -9,8 +9,8 @@
 
 namespace handover::sim {
 
-inline constexpr double kFloorZ = -0.25;     // m, robot pedestal height below the base frame
-inline constexpr double kTableTopZ = 0.50;   // m, a 0.75 m high table
+inline constexpr double kFloorZ = -0.25;    // m, robot pedestal height below the base frame
+inline constexpr double kTableTopZ = 0.50;  // m, a 0.75 m high table
 inline constexpr double kConveyorTopZ = 0.45;
 
 /// A place the robot can put an object down (the "from the human" task's target).

@@ -29,8 +29,8 @@ ScriptedRobot::ScriptedRobot(SimWorld& world)
 
 std::string_view ScriptedRobot::stage() const {
   static constexpr std::string_view kNames[] = {
-      "approach", "reach", "close", "wait-release", "retreat", "above-pick", "descend",
-      "grip", "lift", "to-hand", "onto-palm", "wait-take", "home", "done"};
+      "approach", "reach", "close",   "wait-release", "retreat",   "above-pick", "descend",
+      "grip",     "lift",  "to-hand", "onto-palm",    "wait-take", "home",       "done"};
   return kNames[static_cast<int>(stage_)];
 }
 
@@ -45,10 +45,12 @@ void ScriptedRobot::enter(Stage stage) {
 bool ScriptedRobot::moveTo(const Eigen::Isometry3d& T_world_goal, double max_speed_m_s) {
   const Eigen::Isometry3d T = world_.arm().T_world_tcp();
   Eigen::Vector3d v = 2.0 * (T_world_goal.translation() - T.translation());
-  if (v.norm() > max_speed_m_s) v *= max_speed_m_s / v.norm();
+  if (v.norm() > max_speed_m_s)
+    v *= max_speed_m_s / v.norm();
   const Eigen::AngleAxisd err(T_world_goal.linear() * T.linear().transpose());
   Eigen::Vector3d w = 2.0 * err.angle() * err.axis();
-  if (w.norm() > 1.0) w /= w.norm();
+  if (w.norm() > 1.0)
+    w /= w.norm();
   Twist twist;
   twist << v, w;
   world_.arm().commandTcpTwist(twist);
@@ -89,8 +91,8 @@ Eigen::Isometry3d ScriptedRobot::palmDelivery(double height_m) const {
   // Bring the object's bottom just onto the open palm.
   const Eigen::Vector3d palm = world_.human().T_world_palm().translation();
   const SimObject& object = world_.taskObject();
-  const Eigen::Vector3d offset = world_.arm().T_world_tcp().translation() -
-                                 object.T_world_object().translation();
+  const Eigen::Vector3d offset =
+      world_.arm().T_world_tcp().translation() - object.T_world_object().translation();
   Eigen::Vector3d p = palm + offset;
   // 4 mm into the palm's surface (its half-thickness is 14 mm): the hand yields and feels it.
   p.z() += object.spec().halfExtents().z() + 0.010 + height_m;
@@ -104,13 +106,15 @@ void ScriptedRobot::update() {
   const bool timed_out = in_stage > kStageTimeoutS;
   switch (stage_) {
     case Stage::Approach:
-      if (moveTo(graspOfHeldObject(0.25), 0.3) || timed_out) enter(Stage::Reach);
+      if (moveTo(graspOfHeldObject(0.25), 0.3) || timed_out)
+        enter(Stage::Reach);
       break;
     case Stage::Reach:
       // The hand yields a little when touched, so contact also ends the reach.
       // Contact: the wrist force changed by 4 N for 20 ms (shorter spikes are the arm's own
       // acceleration).
-      contact_steps_ = (arm.trueWristWrench().head<3>() - tare_force_).norm() > 4.0 ? contact_steps_ + 1 : 0;
+      contact_steps_ =
+          (arm.trueWristWrench().head<3>() - tare_force_).norm() > 4.0 ? contact_steps_ + 1 : 0;
       if (moveTo(graspOfHeldObject(0.0), 0.12) || contact_steps_ > 20 || timed_out) {
         enter(Stage::Close);
       }
@@ -118,31 +122,39 @@ void ScriptedRobot::update() {
     case Stage::Close:
       arm.protectiveStop();
       arm.commandGripper(0.0, kGripForceN);
-      if (in_stage > 0.6) enter(Stage::WaitRelease);
+      if (in_stage > 0.6)
+        enter(Stage::WaitRelease);
       break;
     case Stage::WaitRelease:
       arm.protectiveStop();
-      if (world_.human().held() == nullptr || timed_out) enter(Stage::Retreat);
+      if (world_.human().held() == nullptr || timed_out)
+        enter(Stage::Retreat);
       break;
     case Stage::Retreat:
-      if (moveTo(T_world_home_, 0.3) || timed_out) enter(Stage::Done);
+      if (moveTo(T_world_home_, 0.3) || timed_out)
+        enter(Stage::Done);
       break;
     case Stage::AbovePick:
-      if (moveTo(pickPose(0.20, 0.0), 0.3) || timed_out) enter(Stage::Descend);
+      if (moveTo(pickPose(0.20, 0.0), 0.3) || timed_out)
+        enter(Stage::Descend);
       break;
     case Stage::Descend:
-      if (moveTo(pickPose(0.0, 0.0), 0.1) || timed_out) enter(Stage::Grip);
+      if (moveTo(pickPose(0.0, 0.0), 0.1) || timed_out)
+        enter(Stage::Grip);
       break;
     case Stage::Grip:
       arm.protectiveStop();
       arm.commandGripper(0.0, kGripForceN);
-      if (in_stage > 0.6) enter(Stage::Lift);
+      if (in_stage > 0.6)
+        enter(Stage::Lift);
       break;
     case Stage::Lift:
-      if (moveTo(pickPose(0.0, 0.15), 0.2) || timed_out) enter(Stage::ToHand);
+      if (moveTo(pickPose(0.0, 0.15), 0.2) || timed_out)
+        enter(Stage::ToHand);
       break;
     case Stage::ToHand:
-      if (moveTo(palmDelivery(0.10), 0.3) || timed_out) enter(Stage::OntoPalm);
+      if (moveTo(palmDelivery(0.10), 0.3) || timed_out)
+        enter(Stage::OntoPalm);
       break;
     case Stage::OntoPalm:
       if (moveTo(palmDelivery(0.0), 0.08) || world_.human().closure() > 0.5 || timed_out) {
@@ -151,12 +163,15 @@ void ScriptedRobot::update() {
       break;
     case Stage::WaitTake:
       arm.protectiveStop();
-      if (world_.human().held() == &world_.taskObject()) arm.commandGripper(open, kGripForceN);
-      if ((world_.human().held() != nullptr && in_stage > 1.0) || timed_out) enter(Stage::Home);
+      if (world_.human().held() == &world_.taskObject())
+        arm.commandGripper(open, kGripForceN);
+      if ((world_.human().held() != nullptr && in_stage > 1.0) || timed_out)
+        enter(Stage::Home);
       break;
     case Stage::Home:
       arm.commandGripper(open, kGripForceN);
-      if (moveTo(T_world_home_, 0.3) || timed_out) enter(Stage::Done);
+      if (moveTo(T_world_home_, 0.3) || timed_out)
+        enter(Stage::Done);
       break;
     case Stage::Done:
       arm.protectiveStop();

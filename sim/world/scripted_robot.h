@@ -19,7 +19,22 @@ class ScriptedRobot {
   bool finished() const { return stage_ == Stage::Done; }
 
  private:
-  enum class Stage { Approach, Reach, Close, WaitRelease, Retreat, AbovePick, Descend, Grip, Lift, ToHand, OntoPalm, WaitTake, Home, Done };
+  enum class Stage {
+    Approach,
+    Reach,
+    Close,
+    WaitRelease,
+    Retreat,
+    AbovePick,
+    Descend,
+    Grip,
+    Lift,
+    ToHand,
+    OntoPalm,
+    WaitTake,
+    Home,
+    Done
+  };
   /// Moves the tcp toward T_goal; true once there.
   bool moveTo(const Eigen::Isometry3d& T_world_goal, double max_speed_m_s);
   void enter(Stage stage);

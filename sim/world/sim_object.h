@@ -10,7 +10,8 @@ namespace handover::sim {
 
 class SimObject {
  public:
-  SimObject(btDynamicsWorld& world, const ObjectSpec& spec, const Eigen::Isometry3d& T_world_object);
+  SimObject(btDynamicsWorld& world, const ObjectSpec& spec,
+            const Eigen::Isometry3d& T_world_object);
 
   const ObjectSpec& spec() const { return spec_; }
   RigidBody& body() { return *body_; }

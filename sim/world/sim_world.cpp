@@ -36,14 +36,15 @@ std::vector<ObjectSpec> catalogFor(const Scenario& scenario, const std::filesyst
 Eigen::Isometry3d standingOnTable(const ObjectSpec& spec, const Eigen::Vector2d& xy) {
   // Turned to face the robot's base, as someone setting the table for the robot would.
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(std::atan2(xy.y(), xy.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.linear() =
+      Eigen::AngleAxisd(std::atan2(xy.y(), xy.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(xy.x(), xy.y(), kTableTopZ + spec.size_m.z() / 2 + 1e-4);
   return T;
 }
 
 // Free spots on the table for objects, away from the place markers (scene_layout.cpp).
-const Eigen::Vector2d kTableSpots[] = {{0.55, 0.45}, {0.70, 0.58}, {0.60, 0.78}, {0.35, 0.80},
-                                       {0.78, 0.82}, {0.10, 0.45}};
+const Eigen::Vector2d kTableSpots[] = {{0.55, 0.45}, {0.70, 0.58}, {0.60, 0.78},
+                                       {0.35, 0.80}, {0.78, 0.82}, {0.10, 0.45}};
 
 }  // namespace
 
@@ -55,30 +56,36 @@ SimWorld::SimWorld(const Scenario& scenario, const SimWorldOptions& options)
       physics_(options.physics),
       behaviour_(scenario, seed_),
       camera_period_s_(1.0 / options.camera_rate_hz) {
-  if (!(options.camera_rate_hz > 0.0)) throw std::invalid_argument("camera_rate_hz must be > 0");
+  if (!(options.camera_rate_hz > 0.0))
+    throw std::invalid_argument("camera_rate_hz must be > 0");
   scene_ = std::make_unique<StaticScene>(physics_.dynamics(), contacts_, scenario_.obstacle);
   arm_ = std::make_unique<SimArm>(physics_, options.arm, Eigen::Isometry3d::Identity(), seed_);
   arm_->resetJointPositions(options.arm.home_q);
   const btMultiBody& mb = arm_->multiBody();
   for (int i = -1; i < mb.getNumLinks(); ++i) {
     const btCollisionObject* collider = i < 0 ? mb.getBaseCollider() : mb.getLink(i).m_collider;
-    if (collider == nullptr) continue;
+    if (collider == nullptr)
+      continue;
     const std::string_view part = arm_->partName(collider);
-    contacts_.tag(collider, BodyTag{std::string(part.empty() ? "arm" : part), BodyOwner::Robot, -1});
-    if (part == "finger_left" || part == "finger_right") finger_colliders_.push_back(collider);
+    contacts_.tag(collider,
+                  BodyTag{std::string(part.empty() ? "arm" : part), BodyOwner::Robot, -1});
+    if (part == "finger_left" || part == "finger_right")
+      finger_colliders_.push_back(collider);
   }
   std::sort(finger_colliders_.begin(), finger_colliders_.end(),
             [&](const btCollisionObject* a, const btCollisionObject* b) {
               return arm_->partName(a) < arm_->partName(b);
             });
 
-  human_ = std::make_unique<HumanBody>(physics_.dynamics(), contacts_, scenario_.human, options.human);
+  human_ =
+      std::make_unique<HumanBody>(physics_.dynamics(), contacts_, scenario_.human, options.human);
   placeObjects(options.table_objects);
 }
 
 SimWorld::~SimWorld() {
   human_.reset();  // releases its grip on an object before the objects go
-  for (const auto& object : objects_) contacts_.untag(object->collider());
+  for (const auto& object : objects_)
+    contacts_.untag(object->collider());
 }
 
 void SimWorld::placeObjects(int table_objects) {
@@ -106,8 +113,10 @@ void SimWorld::placeObjects(int table_objects) {
   // Other objects on the table, the same ones for every seed so scenes stay comparable.
   int placed = 0;
   for (const ObjectSpec& spec : catalog_) {
-    if (placed >= table_objects || spot >= std::size(kTableSpots)) break;
-    if (spec.id == task.id || spec.size_m.x() > 0.14 || spec.size_m.y() > 0.14) continue;
+    if (placed >= table_objects || spot >= std::size(kTableSpots))
+      break;
+    if (spec.id == task.id || spec.size_m.x() > 0.14 || spec.size_m.y() > 0.14)
+      continue;
     add(spec, standingOnTable(spec, kTableSpots[spot++]));
     ++placed;
   }
@@ -129,13 +138,16 @@ bool SimWorld::cameraFrameDue() const {
   // Counted in steps, not by comparing accumulated times, so the schedule is exact: frame k is
   // due at the first step at or after k camera periods.
   const double dt = dt_s();
-  const auto frame_of = [&](long step) { return static_cast<long>(std::floor(step * dt / camera_period_s_ + 1e-9)); };
+  const auto frame_of = [&](long step) {
+    return static_cast<long>(std::floor(step * dt / camera_period_s_ + 1e-9));
+  };
   return steps_ == 0 || frame_of(steps_) != frame_of(steps_ - 1);
 }
 
 void SimWorld::stepFor(double seconds) {
   const auto steps = static_cast<long>(std::llround(seconds / dt_s()));
-  for (long i = 0; i < steps; ++i) step();
+  for (long i = 0; i < steps; ++i)
+    step();
 }
 
 Renderer& SimWorld::renderer() {
@@ -156,7 +168,8 @@ Renderer& SimWorld::renderer() {
 void SimWorld::collectDrawItems(std::vector<DrawItem>& items) const {
   scene_->appendDrawItems(items);
   arm_->appendDrawItems(items);
-  for (const auto& object : objects_) items.push_back(object->drawItem());
+  for (const auto& object : objects_)
+    items.push_back(object->drawItem());
   human_->appendDrawItems(items, face_texture_);
 }
 

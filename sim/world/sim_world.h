@@ -31,7 +31,8 @@ struct SimWorldOptions {
   ArmParams arm;
   HumanBodyParams human;
   int table_objects = 4;
-  double camera_rate_hz = 30.0;  ///< Kinect v1 frame rate.  ///< Besides the task object, how many catalogue objects lie on the table.
+  double camera_rate_hz = 30.0;  ///< Kinect v1 frame rate.  ///< Besides the task object, how many
+                                 ///< catalogue objects lie on the table.
   std::filesystem::path catalog_file = resourceDir() / "objects.json";
 };
 

@@ -59,8 +59,10 @@ StaticScene::StaticScene(btDynamicsWorld& world, ContactRecorder& contacts,
 }
 
 StaticScene::~StaticScene() {
-  for (const Part& p : parts_) contacts_.untag(&p.body->bt());
-  if (obstacle_) contacts_.untag(&obstacle_->bt());
+  for (const Part& p : parts_)
+    contacts_.untag(&p.body->bt());
+  if (obstacle_)
+    contacts_.untag(&obstacle_->bt());
 }
 
 void StaticScene::add(const char* name, MeshShape shape, const Eigen::Vector3d& scale,
@@ -83,7 +85,8 @@ void StaticScene::appendDrawItems(std::vector<DrawItem>& items) const {
     items.push_back(p.body->drawItem(m));
   }
   // Place markers: flat coloured pads the operator recognises in the overview.
-  const Eigen::Vector3f marker_rgb[] = {{0.90f, 0.75f, 0.10f}, {0.20f, 0.65f, 0.30f}, {0.85f, 0.35f, 0.10f}};
+  const Eigen::Vector3f marker_rgb[] = {
+      {0.90f, 0.75f, 0.10f}, {0.20f, 0.65f, 0.30f}, {0.85f, 0.35f, 0.10f}};
   int i = 0;
   for (const Place& place : places()) {
     DrawItem pad;

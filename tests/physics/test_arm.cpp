@@ -87,8 +87,9 @@ double contactForce(BulletWorld& world, const SimArm& arm, std::string_view part
 /// Table, a 0.2 kg box on it and the arm with the open gripper around the box.
 struct GraspScene {
   explicit GraspScene(std::uint64_t seed, const PhysicsSettings& settings = {}) : world(settings) {
-    world.addStaticBox(Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.0, 0.5 * kTableTopZ)),
-                       Eigen::Vector3d(0.3, 0.4, 0.5 * kTableTopZ), {0.6});
+    table = world.addStaticBox(
+        Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.0, 0.5 * kTableTopZ)),
+        Eigen::Vector3d(0.3, 0.4, 0.5 * kTableTopZ), {0.6});
     box = world.addDynamicBox(Eigen::Isometry3d(Eigen::Translation3d(
                                   kGraspXY + Eigen::Vector3d(0, 0, kTableTopZ + kBoxHalf.z()))),
                               kBoxHalf, kBoxMassKg, {0.8});
@@ -105,6 +106,7 @@ struct GraspScene {
   void step() { stepArm(world, *arm); }
 
   BulletWorld world;
+  btRigidBody* table = nullptr;
   btRigidBody* box = nullptr;
   std::unique_ptr<SimArm> arm;  // after the world: destroyed first
 };
@@ -139,6 +141,7 @@ class TestArm : public QObject {
   void sensorModelNoiseAndSaturation();
   void sensorSaturatesWhenPushingHard();
   void sameSeedGivesIdenticalRuns();
+  void sensorSeesNoInternalGripperForces();
 };
 
 void TestArm::forwardKinematicsMatchesBullet() {
@@ -440,6 +443,107 @@ void TestArm::sameSeedGivesIdenticalRuns() {
   run(b);
   QCOMPARE(a.size(), b.size());
   QVERIFY(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+void TestArm::sensorSeesNoInternalGripperForces() {
+  // Closed on nothing (the fist an empty hand gives) and closed on a held box: slow tcp moves
+  // that reverse every 0.15 s. Finger motors, finger limits and the gear squeeze inside the
+  // tool, so the sensor must read the tare plus the inertia of what it carries, nothing more.
+  for (const bool holding : {false, true}) {
+    GraspScene s(5);
+    if (holding) {
+      s.arm->commandGripper(0.0, 20.0);
+      for (int i = 0; i < 500; ++i) {
+        s.step();
+      }
+      for (int i = 0; i < 800; ++i) {  // 0.1 m off the table
+        Twist v = Twist::Zero();
+        v.z() = 0.5 * liftSpeed(i * s.world.settings().dt_s);
+        s.arm->commandTcpTwist(v);
+        s.step();
+      }
+      QVERIFY(s.box->getWorldTransform().getOrigin().z() > kTableTopZ + kBoxHalf.z() + 0.09);
+    } else {
+      // Nothing near the gripper.
+      s.world.removeBody(s.box);
+      s.world.removeBody(s.table);
+      s.box = nullptr;
+      Vector6d q;
+      q << 0.33, 0.04, 1.47, 1.76, -0.33, -1.77;
+      s.arm->resetJointPositions(q);
+      s.arm->commandGripper(0.0, 20.0);
+    }
+    for (int i = 0; i < 1000; ++i) {
+      s.arm->protectiveStop();
+      s.step();
+    }
+    if (!holding) {
+      QVERIFY(s.arm->gripperWidth() < 1e-4);
+    }
+    const Wrench tare = averageWrench(s.world, *s.arm, 200);
+
+    // Centre of mass of everything on the tool side of the sensor, and its mass.
+    const btMultiBody& mb = s.arm->multiBody();
+    double mass = 0.0;
+    for (int link : {kToolLink, kFingerLeftLink, kFingerRightLink}) {
+      mass += mb.getLinkMass(link);
+    }
+    if (holding) {
+      mass += kBoxMassKg;
+    }
+    auto com = [&]() {
+      btVector3 sum(0, 0, 0);
+      for (int link : {kToolLink, kFingerLeftLink, kFingerRightLink}) {
+        sum += mb.getLinkMass(link) * mb.localPosToWorld(link, btVector3(0, 0, 0));
+      }
+      if (holding) {
+        sum += kBoxMassKg * s.box->getWorldTransform().getOrigin();
+      }
+      return Eigen::Vector3d(toEigen(sum) / mass);
+    };
+    const double dt = s.world.settings().dt_s;
+    Eigen::Vector3d x_prev = com();
+    Eigen::Vector3d v_prev = Eigen::Vector3d::Zero();
+    double worst_beyond_inertia = 0.0, worst_steady_f = 0.0, worst_steady_t = 0.0, peak = 0.0;
+    constexpr int kHalfPeriod = 150;
+    for (int i = 0; i < 8 * kHalfPeriod; ++i) {
+      Twist v = Twist::Zero();
+      v.z() = (i / kHalfPeriod) % 2 ? -0.05 : 0.05;
+      v.y() = (i / (2 * kHalfPeriod)) % 2 ? -0.03 : 0.03;
+      s.arm->commandTcpTwist(v);
+      s.step();
+      const Eigen::Vector3d x = com();
+      const Eigen::Vector3d vel = (x - x_prev) / dt;
+      const Eigen::Vector3d acc = (vel - v_prev) / dt;
+      x_prev = x;
+      v_prev = vel;
+      const Wrench d = s.arm->trueWristWrench() - tare;
+      peak = std::max(peak, d.head<3>().norm());
+      if (i == 0) {
+        continue;  // no acceleration estimate yet
+      }
+      // Weight and inertia of the carried mass, in the sensor frame, minus the tare's weight.
+      const Eigen::Matrix3d R = s.arm->T_world_sensor().linear();
+      const Eigen::Vector3d gravity(0.0, 0.0, -kG);
+      const Eigen::Vector3d expected_f =
+          R.transpose() * (mass * (gravity - acc)) - tare.head<3>();
+      worst_beyond_inertia =
+          std::max(worst_beyond_inertia, (d.head<3>() - expected_f).norm());
+      if (i % kHalfPeriod > 60) {  // the tcp moves at constant speed again
+        worst_steady_f = std::max(worst_steady_f, d.head<3>().norm());
+        worst_steady_t = std::max(worst_steady_t, d.tail<3>().norm());
+      }
+    }
+    qDebug("%s: |F - tare| steady %.3f N (|M - tare| %.4f N m), peak while reversing %.2f N, "
+           "beyond m (g - a) %.3f N",
+           holding ? "holding a box" : "closed on nothing", worst_steady_f, worst_steady_t, peak,
+           worst_beyond_inertia);
+    QVERIFY2(worst_steady_f < 0.5, qPrintable(QString::number(worst_steady_f)));
+    QVERIFY2(worst_steady_t < 0.05, qPrintable(QString::number(worst_steady_t)));
+    QVERIFY2(worst_beyond_inertia < 0.5, qPrintable(QString::number(worst_beyond_inertia)));
+    // Reversing 0.1 m/s is ramped by the joints' accelerations, not done in one 1 ms step.
+    QVERIFY2(peak < 10.0, qPrintable(QString::number(peak)));
+  }
 }
 
 QTEST_APPLESS_MAIN(TestArm)

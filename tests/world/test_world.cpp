@@ -31,13 +31,15 @@ bool moveTcp(SimWorld& world, const Eigen::Isometry3d& goal, double seconds) {
   for (int i = 0; i < static_cast<int>(seconds / world.dt_s()); ++i) {
     const Eigen::Isometry3d T = world.arm().T_world_tcp();
     Eigen::Vector3d v = 2.0 * (goal.translation() - T.translation());
-    if (v.norm() > 0.3) v *= 0.3 / v.norm();
+    if (v.norm() > 0.3)
+      v *= 0.3 / v.norm();
     const Eigen::AngleAxisd err(goal.linear() * T.linear().transpose());
     Twist twist;
     twist << v, 2.0 * err.angle() * err.axis();
     world.arm().commandTcpTwist(twist);
     world.step();
-    if ((goal.translation() - T.translation()).norm() < 2e-3 && err.angle() < 0.01) return true;
+    if ((goal.translation() - T.translation()).norm() < 2e-3 && err.angle() < 0.01)
+      return true;
   }
   return false;
 }
@@ -47,7 +49,8 @@ double forceOnHuman(const SimWorld& world, std::string_view part) {
   for (const Contact& c : world.contacts().current()) {
     const bool a = c.a->name == part && c.b->owner == BodyOwner::Robot;
     const bool b = c.b->name == part && c.a->owner == BodyOwner::Robot;
-    if (a || b) f += c.normal_force_n;
+    if (a || b)
+      f += c.normal_force_n;
   }
   return f;
 }
@@ -79,7 +82,8 @@ void TestWorld::pushingThePalmReadsTheForce() {
   world.arm().commandGripper(0.02, 20.0);
   world.stepFor(0.5);
   const Eigen::Isometry3d T_world_palm = world.human().T_world_palm();
-  const Eigen::Vector3d toward_human = world.human().T_world_human().linear() * -Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d toward_human =
+      world.human().T_world_human().linear() * -Eigen::Vector3d::UnitX();
   Eigen::Isometry3d start = world.arm().T_world_tcp();
   start.translation() = T_world_palm.translation() - 0.16 * toward_human;
   QVERIFY(moveTcp(world, start, 6.0));
@@ -115,7 +119,8 @@ void TestWorld::taskObjectAppearsWhereTruthSaysAndAtItsDepth() {
   world.stepFor(0.3);
   const SimObject& object = world.taskObject();
   const Eigen::Isometry3d T_world_object = object.T_world_object();
-  const Eigen::Vector3d top = T_world_object * Eigen::Vector3d(0, 0, object.spec().halfExtents().z());
+  const Eigen::Vector3d top =
+      T_world_object * Eigen::Vector3d(0, 0, object.spec().halfExtents().z());
   const Eigen::Isometry3d T_world_camera = lookAt(top + Eigen::Vector3d(-0.35, -0.15, 0.55), top);
   RgbdFrame frame;
   world.renderFrom(T_world_camera, frame);
@@ -124,7 +129,8 @@ void TestWorld::taskObjectAppearsWhereTruthSaysAndAtItsDepth() {
   QVERIFY(frame.intrinsics.contains(uv));
   const float depth = frame.depth_m.at<float>(static_cast<int>(std::lround(uv.y())),
                                               static_cast<int>(std::lround(uv.x())));
-  qInfo("top centre at (%.1f, %.1f) px: depth %.4f m, truth %.4f m", uv.x(), uv.y(), depth, p_camera.z());
+  qInfo("top centre at (%.1f, %.1f) px: depth %.4f m, truth %.4f m", uv.x(), uv.y(), depth,
+        p_camera.z());
   QVERIFY(std::abs(depth - p_camera.z()) < 0.01);
   // Its colour is the object's, not the table's.
   const cv::Vec3b bgr = frame.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(uv.y())),
@@ -135,7 +141,8 @@ void TestWorld::taskObjectAppearsWhereTruthSaysAndAtItsDepth() {
 }
 
 void TestWorld::faceIsDetectedAtHandoverDistances() {
-  cv::CascadeClassifier cascade("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml");
+  cv::CascadeClassifier cascade(
+      "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml");
   QVERIFY2(!cascade.empty(), "opencv-data's frontal face cascade is installed");
   for (const char* name : {"natural-giver", "gloved-giver"}) {
     SimWorld world(loadScenario(name));
@@ -154,7 +161,8 @@ void TestWorld::faceIsDetectedAtHandoverDistances() {
       const bool found = std::any_of(faces.begin(), faces.end(), [&](const cv::Rect& r) {
         return r.contains(cv::Point(static_cast<int>(uv.x()), static_cast<int>(uv.y())));
       });
-      if (!found) qWarning("%s: no face at %.1f m (%zu detections)", name, distance, faces.size());
+      if (!found)
+        qWarning("%s: no face at %.1f m (%zu detections)", name, distance, faces.size());
       QVERIFY(found);
     }
   }
@@ -168,8 +176,10 @@ void TestWorld::giverLetsGoAfterTheRobotGrips() {
   while (world.time_s() < 20.0 && released_at < 0.0) {
     robot.update();
     world.step();
-    if (gripped_at < 0.0 && world.arm().gripperForce() > 5.0) gripped_at = world.time_s();
-    if (world.human().held() == nullptr) released_at = world.time_s();
+    if (gripped_at < 0.0 && world.arm().gripperForce() > 5.0)
+      gripped_at = world.time_s();
+    if (world.human().held() == nullptr)
+      released_at = world.time_s();
   }
   qInfo("gripped at %.3f s, released at %.3f s", gripped_at, released_at);
   QVERIFY(gripped_at > 0.0);
@@ -188,9 +198,11 @@ void TestWorld::neverReleasingGiverKeepsHolding() {
   double gripped_at = -1.0;
   while (world.time_s() < 20.0 && (gripped_at < 0.0 || world.time_s() < gripped_at + 6.0)) {
     // Once gripped, the robot holds still: the human keeps holding, whatever the grip force.
-    if (gripped_at < 0.0) robot.update();
+    if (gripped_at < 0.0)
+      robot.update();
     world.step();
-    if (gripped_at < 0.0 && world.arm().gripperForce() > 5.0) gripped_at = world.time_s();
+    if (gripped_at < 0.0 && world.arm().gripperForce() > 5.0)
+      gripped_at = world.time_s();
   }
   QVERIFY(gripped_at > 0.0);
   QVERIFY(world.human().held() == &world.taskObject());
@@ -278,7 +290,8 @@ void TestWorld::cameraRunsAtThirtyHertz() {
   int frames = 0;
   for (int i = 0; i < 3000; ++i) {
     world.step();
-    if (world.cameraFrameDue()) ++frames;
+    if (world.cameraFrameDue())
+      ++frames;
   }
   QCOMPARE(frames, 90);
 }

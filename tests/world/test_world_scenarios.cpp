@@ -1,6 +1,7 @@
 // Every scenario of the catalogue run for its whole duration with the scripted robot: the world
 // stays physical (finite, nothing falls through the floor), every contact force on the human
-// is on record, and the scripted robot gets its grip on what a giver holds. Slow: it simulates a few minutes in all.
+// is on record, and the scripted robot gets its grip on what a giver holds. Slow: it simulates a
+// few minutes in all.
 #include <QTest>
 #include <algorithm>
 
@@ -40,16 +41,19 @@ void TestWorldScenarios::wholeScenario() {
   }
   QVERIFY(world.arm().q().allFinite());
   for (const auto& object : world.objects()) {
-    QVERIFY2(object->T_world_object().translation().z() > kFloorZ - 0.01, object->spec().name.c_str());
+    QVERIFY2(object->T_world_object().translation().z() > kFloorZ - 0.01,
+             object->spec().name.c_str());
   }
   // The script is blind to safety (the engine's monitors come later), so it may well push into
   // the person; what must hold is that every such force is on record.
   double log_max = 0.0;
-  for (const HumanContactSample& c : world.contacts().humanContacts()) log_max = std::max(log_max, c.force_n);
+  for (const HumanContactSample& c : world.contacts().humanContacts())
+    log_max = std::max(log_max, c.force_n);
   qInfo("%s: %zu contact samples on the human, max %.1f N", qPrintable(name),
         world.contacts().humanContacts().size(), world.contacts().maxHumanContactForce());
   QCOMPARE(log_max, world.contacts().maxHumanContactForce());
-  if (world.scenario().task == Task::FromHuman) QVERIFY2(gripped, "the script reached and gripped the object");
+  if (world.scenario().task == Task::FromHuman)
+    QVERIFY2(gripped, "the script reached and gripped the object");
 }
 
 QTEST_GUILESS_MAIN(TestWorldScenarios)
