@@ -104,7 +104,7 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
   if (fingers_across_ && held_ != nullptr) {
     const Eigen::Isometry3d T_world_object = held_->T_world_object();
     const Eigen::Vector3d half = held_->spec().halfExtents();
-    const Eigen::Vector3d to_robot_world = -params_.T_world_human.linear().col(0);
+    const Eigen::Vector3d to_robot_world = params_.T_world_human.linear().col(0);  // human x
     const Eigen::Vector3d to_robot_object = T_world_object.linear().transpose() * to_robot_world;
     const double front = to_robot_object.cwiseAbs().dot(half) + kFingerThickness / 2 + 0.001;
     for (int i = 0; i < 3; ++i) {

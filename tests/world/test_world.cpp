@@ -71,6 +71,7 @@ class TestWorld : public QObject {
   void darknessKeepsDepth();
   void everyScenarioBuildsAndSteps();
   void cameraRunsAtThirtyHertz();
+  void fingersAcrossTheGraspAreaAreSeen();
   void groundTruthSaysWhoTouchesWhom();
 };
 
@@ -283,6 +284,50 @@ void TestWorld::everyScenarioBuildsAndSteps() {
     const QJsonObject truth = groundTruthJson(world);
     QCOMPARE(truth["scenario"].toString(), QString::fromStdString(name));
   }
+}
+
+void TestWorld::fingersAcrossTheGraspAreaAreSeen() {
+  // Fraction of skin-hued pixels over the upper two thirds of the held object's robot-facing
+  // side, seen from where the robot would grasp: SF_hand's case must show fingers there.
+  auto skinOverGraspArea = [](const char* scenario_name) {
+    SimWorld world(loadScenario(scenario_name));
+    world.stepFor(0.2);
+    const SimObject& object = world.taskObject();
+    const Eigen::Isometry3d T_world_object = object.T_world_object();
+    const Eigen::Vector3d half = object.spec().halfExtents();
+    const Eigen::Vector3d centre = T_world_object.translation();
+    const Eigen::Isometry3d T_world_camera =
+        lookAt(centre + Eigen::Vector3d(-0.6, 0, 0.05), centre);
+    RgbdFrame frame;
+    world.renderFrom(T_world_camera, frame);
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (double sx : {-1.0, 1.0}) {
+      for (double sy : {-1.0, 1.0}) {
+        for (double sz : {-1.0 / 3.0, 1.0}) {
+          const Eigen::Vector3d corner =
+              T_world_object * Eigen::Vector3d(sx * half.x(), sy * half.y(), sz * half.z());
+          const Eigen::Vector2d uv = frame.intrinsics.project(T_world_camera.inverse() * corner);
+          lo = lo.cwiseMin(uv);
+          hi = hi.cwiseMax(uv);
+        }
+      }
+    }
+    const cv::Rect box(cv::Point(static_cast<int>(lo.x()), static_cast<int>(lo.y())),
+                       cv::Point(static_cast<int>(hi.x()), static_cast<int>(hi.y())));
+    const cv::Rect roi = box & cv::Rect(0, 0, frame.bgr.cols, frame.bgr.rows);
+    if (roi.area() < 100)
+      qWarning("grasp area box %d %d %d %d", roi.x, roi.y, roi.width, roi.height);
+    cv::Mat hsv;
+    cv::cvtColor(frame.bgr(roi), hsv, cv::COLOR_BGR2HSV);
+    cv::Mat skin;
+    cv::inRange(hsv, cv::Scalar(0, 60, 60), cv::Scalar(25, 255, 255), skin);
+    return static_cast<double>(cv::countNonZero(skin)) / static_cast<double>(skin.total());
+  };
+  const double across = skinOverGraspArea("fingers-in-grasp-area");
+  const double normal = skinOverGraspArea("natural-giver");
+  qInfo("skin over the grasp area: fingers across %.2f, natural giver %.2f", across, normal);
+  QVERIFY(across > 0.3);
+  QVERIFY(normal < 0.1);
 }
 
 void TestWorld::cameraRunsAtThirtyHertz() {
