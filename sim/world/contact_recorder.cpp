@@ -60,13 +60,36 @@ void ContactRecorder::record(btDispatcher& dispatcher, double t_s, double dt_s) 
 
     double& peak = peak_by_pair_[pairKey(*c.a, *c.b)];
     peak = std::max(peak, c.normal_force_n);
+  }
+  recordHumanContacts(t_s);
+}
+
+void ContactRecorder::recordHumanContacts(double t_s) {
+  // What a person feels is the total force a body part gets from one thing: the robot as a
+  // whole (both fingers pressing the palm are one push), an object, a piece of furniture.
+  step_totals_.clear();
+  for (const Contact& c : current_) {
     const bool a_human = c.a->owner == BodyOwner::Human;
     const bool b_human = c.b->owner == BodyOwner::Human;
-    if (a_human != b_human && c.normal_force_n > kHumanLogThresholdN) {
-      human_log_.push_back({t_s, a_human ? c.a->name : c.b->name, a_human ? c.b->name : c.a->name,
-                            c.normal_force_n});
-      max_human_force_n_ = std::max(max_human_force_n_, c.normal_force_n);
+    if (a_human == b_human)
+      continue;
+    const BodyTag* part = a_human ? c.a : c.b;
+    const BodyTag* other = a_human ? c.b : c.a;
+    const std::string_view other_name = other->owner == BodyOwner::Robot ? "robot" : other->name;
+    auto it = std::find_if(step_totals_.begin(), step_totals_.end(), [&](const StepTotal& s) {
+      return s.part == part && s.other == other_name;
+    });
+    if (it == step_totals_.end()) {
+      step_totals_.push_back({part, other_name, c.normal_force_n});
+    } else {
+      it->force_n += c.normal_force_n;
     }
+  }
+  for (const StepTotal& s : step_totals_) {
+    if (s.force_n <= kHumanLogThresholdN)
+      continue;
+    human_log_.push_back({t_s, s.part->name, std::string(s.other), s.force_n});
+    max_human_force_n_ = std::max(max_human_force_n_, s.force_n);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -31,7 +32,8 @@ struct Contact {
   Eigen::Vector3d point_world = Eigen::Vector3d::Zero();  ///< Mean contact point.
 };
 
-/// One sample of a contact force acting on the human.
+/// One sample of a contact force acting on the human: the total one body part receives from
+/// one thing ("robot" for all robot parts together, else the object's or furniture's name).
 struct HumanContactSample {
   double t_s;
   std::string human_part;
@@ -60,7 +62,15 @@ class ContactRecorder {
   const std::map<std::string, double>& peakForceByPair() const { return peak_by_pair_; }
 
  private:
+  struct StepTotal {
+    const BodyTag* part;
+    std::string_view other;
+    double force_n;
+  };
+  void recordHumanContacts(double t_s);
+
   std::unordered_map<const btCollisionObject*, BodyTag> tags_;
+  std::vector<StepTotal> step_totals_;
   BodyTag unknown_{"unknown", BodyOwner::Scene, -1};
   std::vector<Contact> current_;
   std::vector<HumanContactSample> human_log_;

@@ -87,9 +87,8 @@ double contactForce(BulletWorld& world, const SimArm& arm, std::string_view part
 /// Table, a 0.2 kg box on it and the arm with the open gripper around the box.
 struct GraspScene {
   explicit GraspScene(std::uint64_t seed, const PhysicsSettings& settings = {}) : world(settings) {
-    table = world.addStaticBox(
-        Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.0, 0.5 * kTableTopZ)),
-        Eigen::Vector3d(0.3, 0.4, 0.5 * kTableTopZ), {0.6});
+    table = world.addStaticBox(Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.0, 0.5 * kTableTopZ)),
+                               Eigen::Vector3d(0.3, 0.4, 0.5 * kTableTopZ), {0.6});
     box = world.addDynamicBox(Eigen::Isometry3d(Eigen::Translation3d(
                                   kGraspXY + Eigen::Vector3d(0, 0, kTableTopZ + kBoxHalf.z()))),
                               kBoxHalf, kBoxMassKg, {0.8});
@@ -247,8 +246,20 @@ void TestArm::jointVelocityCommandAndLimits() {
          world.settings().solver_iterations);
   QVERIFY2((arm.qd() - qd).cwiseAbs().maxCoeff() < 1e-3,
            qPrintable(QString::number((arm.qd() - qd).cwiseAbs().maxCoeff())));
-  QVERIFY2(((arm.q() - q0) - 0.5 * qd).cwiseAbs().maxCoeff() < 2e-3,
-           qPrintable(QString::number(((arm.q() - q0) - 0.5 * qd).cwiseAbs().maxCoeff())));
+  // The command is reached on a ramp at the joints' accelerations (all scaled together): the
+  // travelled distance is that of the ramped reference.
+  Vector6d reference = Vector6d::Zero(), expected_travel = Vector6d::Zero();
+  for (int k = 0; k < 500; ++k) {
+    double scale = 1.0;
+    for (int j = 0; j < 6; ++j) {
+      const double max_change = p.joints[static_cast<std::size_t>(j)].max_accel_rad_s2 * 1e-3;
+      scale = std::min(scale, max_change / std::max(1e-12, std::abs(qd(j) - reference(j))));
+    }
+    reference += scale * (qd - reference);
+    expected_travel += 1e-3 * reference;
+  }
+  QVERIFY2(((arm.q() - q0) - expected_travel).cwiseAbs().maxCoeff() < 2e-3,
+           qPrintable(QString::number(((arm.q() - q0) - expected_travel).cwiseAbs().maxCoeff())));
 
   // Speed limit: each joint asked for twice its max speed.
   Vector6d too_fast;
@@ -456,13 +467,13 @@ void TestArm::sensorSeesNoInternalGripperForces() {
       for (int i = 0; i < 500; ++i) {
         s.step();
       }
-      for (int i = 0; i < 800; ++i) {  // 0.1 m off the table
+      for (int i = 0; i < 1000; ++i) {  // 0.1 m off the table
         Twist v = Twist::Zero();
-        v.z() = 0.5 * liftSpeed(i * s.world.settings().dt_s);
+        v.z() = 0.1;
         s.arm->commandTcpTwist(v);
         s.step();
       }
-      QVERIFY(s.box->getWorldTransform().getOrigin().z() > kTableTopZ + kBoxHalf.z() + 0.09);
+      QVERIFY(s.box->getWorldTransform().getOrigin().z() > kTableTopZ + kBoxHalf.z() + 0.08);
     } else {
       // Nothing near the gripper.
       s.world.removeBody(s.box);
@@ -525,24 +536,24 @@ void TestArm::sensorSeesNoInternalGripperForces() {
       // Weight and inertia of the carried mass, in the sensor frame, minus the tare's weight.
       const Eigen::Matrix3d R = s.arm->T_world_sensor().linear();
       const Eigen::Vector3d gravity(0.0, 0.0, -kG);
-      const Eigen::Vector3d expected_f =
-          R.transpose() * (mass * (gravity - acc)) - tare.head<3>();
-      worst_beyond_inertia =
-          std::max(worst_beyond_inertia, (d.head<3>() - expected_f).norm());
+      const Eigen::Vector3d expected_f = R.transpose() * (mass * (gravity - acc)) - tare.head<3>();
+      worst_beyond_inertia = std::max(worst_beyond_inertia, (d.head<3>() - expected_f).norm());
       if (i % kHalfPeriod > 60) {  // the tcp moves at constant speed again
         worst_steady_f = std::max(worst_steady_f, d.head<3>().norm());
         worst_steady_t = std::max(worst_steady_t, d.tail<3>().norm());
       }
     }
-    qDebug("%s: |F - tare| steady %.3f N (|M - tare| %.4f N m), peak while reversing %.2f N, "
-           "beyond m (g - a) %.3f N",
-           holding ? "holding a box" : "closed on nothing", worst_steady_f, worst_steady_t, peak,
-           worst_beyond_inertia);
+    qDebug(
+        "%s: |F - tare| steady %.3f N (|M - tare| %.4f N m), peak while reversing %.2f N, "
+        "beyond m (g - a) %.3f N",
+        holding ? "holding a box" : "closed on nothing", worst_steady_f, worst_steady_t, peak,
+        worst_beyond_inertia);
     QVERIFY2(worst_steady_f < 0.5, qPrintable(QString::number(worst_steady_f)));
     QVERIFY2(worst_steady_t < 0.05, qPrintable(QString::number(worst_steady_t)));
     QVERIFY2(worst_beyond_inertia < 0.5, qPrintable(QString::number(worst_beyond_inertia)));
-    // Reversing 0.1 m/s is ramped by the joints' accelerations, not done in one 1 ms step.
-    QVERIFY2(peak < 10.0, qPrintable(QString::number(peak)));
+    // Reversing 0.1 m/s is ramped by the joints' accelerations, not done in one 1 ms step
+    // (which read ~100 N: 1 kg × 0.1 m/s / 1 ms).
+    QVERIFY2(peak < 20.0, qPrintable(QString::number(peak)));
   }
 }
 

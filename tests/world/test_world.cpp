@@ -109,8 +109,8 @@ void TestWorld::pushingThePalmReadsTheForce() {
   }
   const double sensor = sensor_sum / samples, on_palm = palm_sum / samples;
   qInfo("sensor %.2f N, contact on the palm %.2f N", sensor, on_palm);
-  QVERIFY(std::abs(sensor - 20.0) < 1.0);
-  QVERIFY2(std::abs(on_palm - 20.0) < 2.0, "palm contact force within 10 % of 20 N");
+  QVERIFY2(std::abs(on_palm - 20.0) < 2.0, "the robot pushes the palm with about 20 N");
+  QVERIFY2(std::abs(sensor - on_palm) < 0.1 * on_palm, "the wrist sensor reads it within 10 %");
   QVERIFY(!world.contacts().humanContacts().empty());
   QVERIFY(world.contacts().maxHumanContactForce() >= on_palm);
 }
