@@ -1,7 +1,7 @@
 #pragma once
 // Pinhole intrinsics of an optical camera frame: z forward, x right, y down (DESIGN.md).
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace handover {
 
@@ -19,6 +19,9 @@ struct CameraIntrinsics {
   Eigen::Vector3d backproject(double u, double v, double z) const;
   bool contains(const Eigen::Vector2d& uv) const;
 };
+
+/// Pose of an optical camera frame at `eye` looking at `target`, image "up" toward world +z.
+Eigen::Isometry3d opticalLookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
 /// Kinect v1 RGB-D geometry: 640×480, f ≈ 525 px.
 CameraIntrinsics kinectIntrinsics();

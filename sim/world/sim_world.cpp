@@ -204,15 +204,7 @@ void SimWorld::renderEyeInHand(RgbdFrame& frame) {
 
 Eigen::Isometry3d SimWorld::T_world_overview() {
   // Behind and to the right of the robot, high, looking at the handover zone.
-  const Eigen::Vector3d eye(-0.55, -1.35, 1.35);
-  const Eigen::Vector3d target(0.70, 0.10, 0.55);
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << x, y, z;
-  T.translation() = eye;
-  return T;
+  return opticalLookAt({-0.55, -1.35, 1.35}, {0.70, 0.10, 0.55});
 }
 
 void SimWorld::renderOverview(RgbdFrame& frame) {

@@ -17,15 +17,6 @@ using namespace handover::sim;
 
 namespace {
 
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << x, z.cross(x), z;
-  T.translation() = eye;
-  return T;
-}
-
 /// Drives the tcp toward a goal with the true Jacobian for at most `seconds`.
 bool moveTcp(SimWorld& world, const Eigen::Isometry3d& goal, double seconds) {
   for (int i = 0; i < static_cast<int>(seconds / world.dt_s()); ++i) {
@@ -122,7 +113,8 @@ void TestWorld::taskObjectAppearsWhereTruthSaysAndAtItsDepth() {
   const Eigen::Isometry3d T_world_object = object.T_world_object();
   const Eigen::Vector3d top =
       T_world_object * Eigen::Vector3d(0, 0, object.spec().halfExtents().z());
-  const Eigen::Isometry3d T_world_camera = lookAt(top + Eigen::Vector3d(-0.35, -0.15, 0.55), top);
+  const Eigen::Isometry3d T_world_camera =
+      opticalLookAt(top + Eigen::Vector3d(-0.35, -0.15, 0.55), top);
   RgbdFrame frame;
   world.renderFrom(T_world_camera, frame);
   const Eigen::Vector3d p_camera = T_world_camera.inverse() * top;
@@ -153,7 +145,7 @@ void TestWorld::faceIsDetectedAtHandoverDistances() {
     const Eigen::Vector3d forward = T_world_face.linear().col(0);
     for (double distance : {0.8, 1.2, 1.5}) {
       RgbdFrame frame;
-      world.renderFrom(lookAt(face + forward * distance, face), frame);
+      world.renderFrom(opticalLookAt(face + forward * distance, face), frame);
       cv::Mat gray;
       cv::cvtColor(frame.bgr, gray, cv::COLOR_BGR2GRAY);
       std::vector<cv::Rect> faces;
@@ -297,7 +289,7 @@ void TestWorld::fingersAcrossTheGraspAreaAreSeen() {
     const Eigen::Vector3d half = object.spec().halfExtents();
     const Eigen::Vector3d centre = T_world_object.translation();
     const Eigen::Isometry3d T_world_camera =
-        lookAt(centre + Eigen::Vector3d(-0.6, 0, 0.05), centre);
+        opticalLookAt(centre + Eigen::Vector3d(-0.6, 0, 0.05), centre);
     RgbdFrame frame;
     world.renderFrom(T_world_camera, frame);
     Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
