@@ -126,6 +126,11 @@ int main(int argc, char** argv) {
       }
     }
     const QJsonObject truth = groundTruthJson(world);
+    const SimObject* held = world.human().held();
+    std::printf("%7.3f s  end: the human holds %s; %s is at z = %.3f m\n", world.time_s(),
+                held ? held->spec().name.c_str() : "nothing",
+                world.taskObject().spec().name.c_str(),
+                world.taskObject().T_world_object().translation().z());
     std::printf(
         "%7.3f s  end: tcp at %s, max contact force on the human %.1f N, %d frames rendered, %d "
         "dumped%s%s\n",
