@@ -138,8 +138,9 @@ int main() {
   std::printf("renderer: %s\n", renderer.rendererName().c_str());
   std::printf("llvmpipe threads: %s (CPUs in affinity mask: %d)\n",
               lp ? lp : "default = CPUs Mesa detects", CPU_COUNT(&set));
-  std::printf("scene: %zu items, %zu triangles, %d textures\n", items.size(), triangleCount(items),
-              renderer.textureCount());
+  std::printf(
+      "scene: %zu items, %zu triangles at full tessellation (LOD draws fewer), %d textures\n",
+      items.size(), triangleCount(items), renderer.textureCount());
 
   CameraIntrinsics K;  // Kinect 640×480.
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();

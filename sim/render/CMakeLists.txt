@@ -10,6 +10,7 @@ target_sources(handover_sim PRIVATE
   textures.cpp textures.h
   unit_meshes.cpp unit_meshes.h
 )
-# The per-pixel Kinect loop vectorises only with -O3 and without trapping-math (its comparisons
-# would otherwise count as control flow): ~3x faster. Nothing here relies on FP exceptions.
-set_source_files_properties(kinect_model.cpp TARGET_DIRECTORY handover_sim PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
+# The per-pixel loops (Kinect model, the renderer's depth linearisation) vectorise only with -O3
+# and without trapping-math (their comparisons would otherwise count as control flow): ~3x
+# faster. Nothing here relies on FP exceptions.
+set_source_files_properties(kinect_model.cpp renderer.cpp TARGET_DIRECTORY handover_sim PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")

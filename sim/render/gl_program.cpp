@@ -27,12 +27,13 @@ uniform mat4 u_projection;
 uniform vec3 u_ambient;
 uniform vec3 u_key;
 uniform vec3 u_to_light;
-out float v_depth;
-out vec3 v_lit;
-out vec3 v_specular;
 #ifdef TEXTURED
-out vec3 v_uvw;
-out float v_texture_weight;
+noperspective out vec3 v_base;      // Untextured part of the colour: lit·(1 − w) + specular.
+noperspective out vec3 v_textured;  // lit·w, multiplied with the texel.
+out vec2 v_uv;
+flat out float v_layer;
+#else
+noperspective out vec3 v_colour;
 #endif
 void main() {
   vec4 p = i_model_view * vec4(a_position, 1.0);
@@ -41,37 +42,42 @@ void main() {
   vec3 h = normalize(u_to_light - normalize(p.xyz));
   float s = max(dot(n, h), 0.0);
   s *= s; s *= s; s *= s; s *= s; s *= s;  // Blinn-Phong exponent 32 without pow().
-  v_lit = i_albedo_specular.rgb * (u_ambient + u_key * max(lambert, 0.0));
-  v_specular = lambert > 0.0 ? u_key * (s * i_albedo_specular.a) : vec3(0.0);
-  v_depth = p.z;
+  vec3 lit = i_albedo_specular.rgb * (u_ambient + u_key * max(lambert, 0.0));
+  vec3 specular = lambert > 0.0 ? u_key * (s * i_albedo_specular.a) : vec3(0.0);
 #ifdef TEXTURED
-  v_uvw = vec3(a_uv, i_layer);
-  v_texture_weight = a_texture_weight;
+  v_base = lit * (1.0 - a_texture_weight) + specular;
+  v_textured = lit * a_texture_weight;
+  v_uv = a_uv;
+  v_layer = i_layer;
+#else
+  v_colour = lit + specular;
 #endif
   gl_Position = u_projection * p;
 }
 )";
 
 // Two programs rather than a branch on a uniform: llvmpipe pays for the texture fetch code even
-// when the branch is never taken (~4 ms per frame measured).
+// when the branch is never taken (~4 ms per frame measured). Every varying is interpolated per
+// pixel, so the lighting arrives pre-combined (3 floats untextured, 6 + uv textured), without
+// perspective correction (Gouraud colour; measurably cheaper, invisible at these triangle
+// sizes); depth comes from the depth buffer.
 constexpr const char* kFragmentShader = R"(
-in float v_depth;
-in vec3 v_lit;
-in vec3 v_specular;
 #ifdef TEXTURED
-in vec3 v_uvw;
-in float v_texture_weight;
+noperspective in vec3 v_base;
+noperspective in vec3 v_textured;
+in vec2 v_uv;
+flat in float v_layer;
 uniform sampler2DArray u_texture;
+#else
+noperspective in vec3 v_colour;
 #endif
 layout(location = 0) out vec4 o_colour;
-layout(location = 1) out float o_depth;
 void main() {
-  vec3 c = v_lit;
 #ifdef TEXTURED
-  c *= mix(vec3(1.0), texture(u_texture, v_uvw).rgb, v_texture_weight);
+  o_colour = vec4(v_base + v_textured * texture(u_texture, vec3(v_uv, v_layer)).rgb, 1.0);
+#else
+  o_colour = vec4(v_colour, 1.0);
 #endif
-  o_colour = vec4(c + v_specular, 1.0);
-  o_depth = v_depth;  // Linear camera z: no depth-buffer linearisation on the CPU.
 }
 )";
 

@@ -1,6 +1,6 @@
 #pragma once
 // The renderer's shader programs: ambient + Lambert + a little Blinn-Phong (per vertex), the
-// texture (textured variant), and linear camera z written to a second (R32F) colour attachment.
+// texture (textured variant); colour output only (depth is read from the depth buffer).
 // Internal to the renderer.
 
 #include <cstdint>

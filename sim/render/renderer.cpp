@@ -10,9 +10,6 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "sim/render/egl_context.h"
 #include "sim/render/gl_program.h"
@@ -21,7 +18,37 @@
 namespace handover::sim {
 namespace {
 
-constexpr int kShapeCount = 3;
+// Spheres and cylinders come in several tessellations; each item gets the coarsest whose
+// silhouette (a polygon inscribed in the circle) stays within kMaxSilhouetteErrorPx of the true
+// outline. llvmpipe's cost grows with the triangles (setup, and the 4×4 blocks each one touches)
+// as much as with the pixels: small round things at full tessellation cost more than the walls.
+constexpr std::array<int, 4> kLodSegments = {8, 12, 16, 24};
+constexpr int kLodCount = static_cast<int>(kLodSegments.size());
+constexpr double kMaxSilhouetteErrorPx = 0.75;
+constexpr int kMeshCount = 1 + 2 * kLodCount;     // Box, spheres by LOD, cylinders by LOD.
+constexpr int kBucketCount = 2 * kMeshCount * 2;  // (depth-visible?, mesh, textured?).
+
+int meshIndex(MeshShape shape, int lod) {
+  switch (shape) {
+    case MeshShape::Box:
+      return 0;
+    case MeshShape::Sphere:
+      return 1 + lod;
+    case MeshShape::Cylinder:
+      return 1 + kLodCount + lod;
+  }
+  return 0;
+}
+
+/// Coarsest LOD for a circle of radius_px pixels: r·(1 − cos(π/N)) ≤ the error bound.
+int lodFor(double radius_px) {
+  for (int l = 0; l + 1 < kLodCount; ++l) {
+    const double n = kLodSegments[static_cast<std::size_t>(l)];
+    if (radius_px * (1.0 - std::cos(M_PI / n)) <= kMaxSilhouetteErrorPx)
+      return l;
+  }
+  return kLodCount - 1;
+}
 
 /// One item as the vertex shader reads it (per-instance attributes, 144 bytes).
 struct Instance {
@@ -52,6 +79,8 @@ void checkGl(const char* where) {
 /// Maps the camera frame to clip space so that window x = u + 0.5 and window y = v + 0.5: GL's
 /// pixel i covers window [i, i+1), so OpenCV's pixel centre (u, v) lands in pixel (u, v), and
 /// GL's bottom row (read back first) is image row 0. That flip makes outward faces clockwise.
+/// Depth is reversed (glClipControl zero-to-one): window depth d = A + B/z, 1 at the near plane,
+/// 0 at the far one, which keeps float depth precise far out; linearDepth() inverts it.
 std::array<float, 16> projection(const CameraIntrinsics& K, double n, double f) {
   const double W = K.width, H = K.height;
   std::array<float, 16> P{};  // Column-major.
@@ -59,10 +88,24 @@ std::array<float, 16> projection(const CameraIntrinsics& K, double n, double f) 
   P[5] = static_cast<float>(2.0 * K.fy / H);
   P[8] = static_cast<float>((2.0 * K.cx + 1.0) / W - 1.0);
   P[9] = static_cast<float>((2.0 * K.cy + 1.0) / H - 1.0);
-  P[10] = static_cast<float>((f + n) / (f - n));
+  P[10] = static_cast<float>(-n / (f - n));
   P[11] = 1.0f;
-  P[14] = static_cast<float>(-2.0 * f * n / (f - n));
+  P[14] = static_cast<float>(n * f / (f - n));
   return P;
+}
+
+/// Window depth of projection() (reversed, 0 = nothing drawn) → camera z in place:
+/// z = n·f / ((f − n)·d + n). Branch-free so that it vectorises.
+void linearDepth(cv::Mat& depth, double n, double f) {
+  const auto nf = static_cast<float>(n * f), f_n = static_cast<float>(f - n),
+             nn = static_cast<float>(n);
+  for (int r = 0; r < depth.rows; ++r) {
+    float* d = depth.ptr<float>(r);
+    for (int c = 0; c < depth.cols; ++c) {
+      const float z = nf / (f_n * d[c] + nn);
+      d[c] = d[c] > 0.0f ? z : 0.0f;
+    }
+  }
 }
 
 /// Side planes of the view frustum through the camera centre, inward unit normals.
@@ -78,32 +121,34 @@ std::array<Eigen::Vector3d, 4> frustumPlanes(const CameraIntrinsics& K) {
 struct Renderer::Impl {
   detail::EglContext context;
   int max_width = 0, max_height = 0;
-  GLuint fbo = 0, colour_rb = 0, depth_linear_rb = 0, depth_rb = 0;
+  GLuint fbo = 0, colour_rb = 0, depth_rb = 0;
   std::array<detail::GlProgram, 2> programs;  // [textured]
-  std::array<Mesh, kShapeCount> meshes;
+  std::array<Mesh, kMeshCount> meshes;
   GLuint instance_buffer = 0;
   GLsizeiptr instance_capacity = 0;
   GLuint texture_array = 0;
   int uploaded_textures = 0;
   std::vector<cv::Mat> textures;  // kTextureSize² BGR copies: the array is rebuilt when it grows.
   std::vector<Instance> instances;  // Reused per frame.
-  // (depth-visible?, shape, textured?) buckets: one instanced draw each.
-  std::array<std::vector<Instance>, 2 * kShapeCount * 2> buckets;
+  cv::Mat rgba;                     // max_height × max_width read-back staging, CV_8UC4.
+  // (depth-visible?, mesh, textured?) buckets: one instanced draw each.
+  std::array<std::vector<Instance>, kBucketCount> buckets;
   struct Group {
-    int shape, textured, in_depth;
+    int mesh, textured, in_depth;
     std::size_t begin, end;
   };
   std::vector<Group> groups;
 
   Impl(int w, int h);
   ~Impl();
-  void createMesh(MeshShape shape);
+  void createMesh(int index, const detail::MeshData& data);
   void uploadTextures();
 };
 
 Renderer::Impl::Impl(int w, int h) : max_width(w), max_height(h) {
   if (w <= 0 || h <= 0)
     throw RenderError("Renderer: bad maximum size " + std::to_string(w) + "x" + std::to_string(h));
+  rgba.create(h, w, CV_8UC4);
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   // No MSAA: llvmpipe's cost is per sample, and depth must not blend across edges anyway.
@@ -114,21 +159,26 @@ Renderer::Impl::Impl(int w, int h) : max_width(w), max_height(h) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
   };
   attach(colour_rb, GL_RGBA8, GL_COLOR_ATTACHMENT0);
-  attach(depth_linear_rb, GL_R32F, GL_COLOR_ATTACHMENT1);
-  attach(depth_rb, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+  // Float depth, read back and linearised on the CPU: cheaper than writing camera z to a second
+  // (R32F) colour attachment per fragment.
+  attach(depth_rb, GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     throw RenderError("GL: off-screen framebuffer incomplete");
   }
-  const GLenum draw_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, draw_buffers);
+  glDrawBuffer(GL_COLOR_ATTACHMENT0);
 
   programs = {detail::buildProgram(false), detail::buildProgram(true)};
   glGenBuffers(1, &instance_buffer);
-  for (MeshShape s : {MeshShape::Box, MeshShape::Sphere, MeshShape::Cylinder})
-    createMesh(s);
+  createMesh(meshIndex(MeshShape::Box, 0), detail::makeUnitMesh(MeshShape::Box, 0));
+  for (int l = 0; l < kLodCount; ++l) {
+    const int n = kLodSegments[static_cast<std::size_t>(l)];
+    createMesh(meshIndex(MeshShape::Sphere, l), detail::makeUnitMesh(MeshShape::Sphere, n));
+    createMesh(meshIndex(MeshShape::Cylinder, l), detail::makeUnitMesh(MeshShape::Cylinder, n));
+  }
 
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(GL_GREATER);  // Reversed depth: see projection().
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CW);  // See projection(): the y flip mirrors the winding.
@@ -149,14 +199,12 @@ Renderer::Impl::~Impl() {
   for (const detail::GlProgram& p : programs)
     glDeleteProgram(p.id);
   glDeleteRenderbuffers(1, &colour_rb);
-  glDeleteRenderbuffers(1, &depth_linear_rb);
   glDeleteRenderbuffers(1, &depth_rb);
   glDeleteFramebuffers(1, &fbo);
 }
 
-void Renderer::Impl::createMesh(MeshShape shape) {
-  const detail::MeshData data = detail::makeUnitMesh(shape);
-  Mesh& m = meshes[static_cast<int>(shape)];
+void Renderer::Impl::createMesh(int index, const detail::MeshData& data) {
+  Mesh& m = meshes[static_cast<std::size_t>(index)];
   m.index_count = static_cast<GLsizei>(data.indices.size());
   glGenVertexArrays(1, &m.vao);
   glBindVertexArray(m.vao);
@@ -256,10 +304,6 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
                       const Eigen::Isometry3d& T_world_camera, const Lighting& light,
                       cv::Mat& bgr_out, cv::Mat& depth_out) {
   Impl& s = *impl_;
-  static const bool prof = std::getenv("RPROF") != nullptr;
-  static double acc[5] = {}; static int nf = 0;
-  auto tnow = [] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
-  double t0 = tnow();
   if (K.width <= 0 || K.height <= 0 || K.width > s.max_width || K.height > s.max_height) {
     throw RenderError("Renderer::render: image " + std::to_string(K.width) + "x" +
                       std::to_string(K.height) + " outside 1x1.." + std::to_string(s.max_width) +
@@ -271,6 +315,7 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
   // Instances in camera coordinates, computed in double: float world matrices lose mm far out.
   const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
   const auto planes = frustumPlanes(K);
+  const double focal_px = std::max(K.fx, K.fy);
   s.instances.clear();
   s.groups.clear();
   for (auto& b : s.buckets)
@@ -309,11 +354,20 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
     in.albedo_specular[3] = item.material.specular;
     in.layer = textured ? static_cast<float>(tex) : 0.0f;
     in.depth_key = static_cast<float>(c.z());
-    const int bucket =
-        (item.visible_in_depth ? 0 : 6) + static_cast<int>(item.shape) * 2 + (textured ? 1 : 0);
+    int lod = 0;
+    if (item.shape != MeshShape::Box) {
+      // Radius of the round outline over the camera z of the item's nearest bounding-box corner.
+      const Eigen::Vector3d s_abs = item.scale.cwiseAbs();
+      const double circle_radius =
+          item.shape == MeshShape::Cylinder ? std::max(s_abs.x(), s_abs.y()) : s_abs.maxCoeff();
+      const double z_near = c.z() - T.linear().row(2).cwiseAbs().dot(s_abs);
+      lod = lodFor(focal_px * circle_radius / std::max(z_near, kNearM));
+    }
+    const int bucket = (item.visible_in_depth ? 0 : 2 * kMeshCount) +
+                       meshIndex(item.shape, lod) * 2 + (textured ? 1 : 0);
     s.buckets[static_cast<std::size_t>(bucket)].push_back(in);
   }
-  for (int b = 0; b < 12; ++b) {  // Opaque buckets first: glass must not hide them in depth.
+  for (int b = 0; b < kBucketCount; ++b) {  // Opaque first: glass must not hide them in depth.
     auto& v = s.buckets[static_cast<std::size_t>(b)];
     if (v.empty())
       continue;
@@ -321,20 +375,17 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
               [](const Instance& l, const Instance& r) { return l.depth_key < r.depth_key; });
     const std::size_t begin = s.instances.size();
     s.instances.insert(s.instances.end(), v.begin(), v.end());
-    s.groups.push_back({(b % 6) / 2, b % 2, b < 6 ? 1 : 0, begin, s.instances.size()});
+    s.groups.push_back(
+        {(b % (2 * kMeshCount)) / 2, b % 2, b < 2 * kMeshCount ? 1 : 0, begin, s.instances.size()});
   }
 
-  double t1 = tnow();
   glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
   glViewport(0, 0, K.width, K.height);
-  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   const float bg[4] = {light.background_rgb.x(), light.background_rgb.y(), light.background_rgb.z(),
                        1.0f};
-  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearBufferfv(GL_COLOR, 0, bg);
-  glClearBufferfv(GL_COLOR, 1, zero);
-  const float far_depth = 1.0f;
+  const float far_depth = 0.0f;
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
 
   if (!s.instances.empty()) {
@@ -363,12 +414,10 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D_ARRAY, s.texture_array);
     for (const Impl::Group& g : s.groups) {
-      if (!g.in_depth) {  // Glass: colour only, and it hides nothing drawn after it.
-        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      if (!g.in_depth)  // Glass: colour only, and it hides nothing drawn after it.
         glDepthMask(GL_FALSE);
-      }
       glUseProgram(s.programs[static_cast<std::size_t>(g.textured)].id);
-      const Mesh& m = s.meshes[static_cast<std::size_t>(g.shape)];
+      const Mesh& m = s.meshes[static_cast<std::size_t>(g.mesh)];
       glBindVertexArray(m.vao);
       glDrawElementsInstancedBaseInstance(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr,
                                           static_cast<GLsizei>(g.end - g.begin),
@@ -377,30 +426,21 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
     glBindVertexArray(0);
   }
 
-  double t2 = tnow();
-  if (prof) glFinish();
-  double t3 = tnow();
   bgr_out.create(K.height, K.width, CV_8UC3);
   depth_out.create(K.height, K.width, CV_32FC1);
-  // GL_BGR straight into the cv::Mat: measured as fast as RGBA read-back (+ cvtColor) and it
-  // needs no staging buffer.
-  glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(bgr_out.step1() / 3));
+  // RGBA straight from the renderbuffer (Mesa's memcpy path) and OpenCV's SIMD swizzle:
+  // ~0.1 ms cheaper than asking glReadPixels for GL_BGR (a per-pixel byte loop in Mesa).
+  const cv::Mat rgba = s.rgba(cv::Rect(0, 0, K.width, K.height));
+  glPixelStorei(GL_PACK_ROW_LENGTH, s.max_width);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, K.width, K.height, GL_BGR, GL_UNSIGNED_BYTE, bgr_out.data);
-  double t4 = tnow();
+  glReadPixels(0, 0, K.width, K.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  cv::cvtColor(rgba, bgr_out, cv::COLOR_RGBA2BGR);
+  // Float window depth straight into depth_out, then camera z in place.
   glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(depth_out.step1()));
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, K.width, K.height, GL_RED, GL_FLOAT, depth_out.data);
+  glReadPixels(0, 0, K.width, K.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_out.data);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  linearDepth(depth_out, kNearM, kFarM);
   checkGl("Renderer::render");
-  double t5 = tnow();
-  if (prof) {
-    acc[0] += t1 - t0; acc[1] += t2 - t1; acc[2] += t3 - t2; acc[3] += t4 - t3; acc[4] += t5 - t4;
-    if (++nf == 100) {
-      std::fprintf(stderr, "prep %.3f submit %.3f raster %.3f read_bgr %.3f read_depth %.3f\n", acc[0] / nf, acc[1] / nf, acc[2] / nf, acc[3] / nf, acc[4] / nf);
-      nf = 0; for (double& a : acc) a = 0;
-    }
-  }
 }
 
 }  // namespace handover::sim

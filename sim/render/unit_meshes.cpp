@@ -1,16 +1,12 @@
 #include "sim/render/unit_meshes.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace handover::sim::detail {
 namespace {
-
-// Few segments on purpose: llvmpipe's cost is per pixel, but ~60 items must stay near 5k triangles.
-constexpr int kSphereSlices = 24;
-constexpr int kSphereStacks = 12;
-constexpr int kCylinderSegments = 24;
 
 void push(MeshData& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n, float s, float t,
           float w) {
@@ -45,42 +41,46 @@ float longitudeToS(float theta) {
   return 0.5f + theta / (2.0f * std::numbers::pi_v<float>);
 }
 
-MeshData makeSphere() {
+MeshData makeSphere(int slices) {
   MeshData m;
   const float pi = std::numbers::pi_v<float>;
-  for (int i = 0; i <= kSphereStacks; ++i) {
-    const float t = static_cast<float>(i) / kSphereStacks;
+  const int stacks = slices / 2;
+  for (int i = 0; i <= stacks; ++i) {
+    const float t = static_cast<float>(i) / static_cast<float>(stacks);
     const float polar = t * pi;
-    for (int j = 0; j <= kSphereSlices; ++j) {  // Seam column duplicated for s = 0 and s = 1.
-      const float theta = -pi + 2.0f * pi * static_cast<float>(j) / kSphereSlices;
+    for (int j = 0; j <= slices; ++j) {  // Seam column duplicated for s = 0 and s = 1.
+      const float theta = -pi + 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
       const Eigen::Vector3f p{std::sin(polar) * std::cos(theta), std::sin(polar) * std::sin(theta),
                               std::cos(polar)};
       push(m, p, p, longitudeToS(theta), t, 1.0f);
     }
   }
-  const std::uint32_t row = kSphereSlices + 1;
-  for (std::uint32_t i = 0; i < kSphereStacks; ++i) {
-    for (std::uint32_t j = 0; j < kSphereSlices; ++j) {
+  const auto n_slices = static_cast<std::uint32_t>(slices),
+             n_stacks = static_cast<std::uint32_t>(stacks);
+  const std::uint32_t row = n_slices + 1;
+  for (std::uint32_t i = 0; i < n_stacks; ++i) {
+    for (std::uint32_t j = 0; j < n_slices; ++j) {
       const std::uint32_t a = i * row + j, b = a + row;  // a above b; j grows with θ.
       if (i != 0)
         m.indices.insert(m.indices.end(), {a, b, a + 1});
-      if (i + 1 != kSphereStacks)
+      if (i + 1 != n_stacks)
         m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
     }
   }
   return m;
 }
 
-MeshData makeCylinder() {
+MeshData makeCylinder(int segments) {
   MeshData m;
   const float pi = std::numbers::pi_v<float>;
-  for (int j = 0; j <= kCylinderSegments; ++j) {
-    const float theta = -pi + 2.0f * pi * static_cast<float>(j) / kCylinderSegments;
+  const auto n_segments = static_cast<std::uint32_t>(segments);
+  for (int j = 0; j <= segments; ++j) {
+    const float theta = -pi + 2.0f * pi * static_cast<float>(j) / static_cast<float>(segments);
     const Eigen::Vector3f n{std::cos(theta), std::sin(theta), 0.0f};
     push(m, n + Eigen::Vector3f::UnitZ(), n, longitudeToS(theta), 0.0f, 1.0f);
     push(m, n - Eigen::Vector3f::UnitZ(), n, longitudeToS(theta), 1.0f, 1.0f);
   }
-  for (std::uint32_t j = 0; j < kCylinderSegments; ++j) {
+  for (std::uint32_t j = 0; j < n_segments; ++j) {
     const std::uint32_t top = 2 * j, bottom = top + 1;
     m.indices.insert(m.indices.end(), {top, bottom, bottom + 2, top, bottom + 2, top + 2});
   }
@@ -88,12 +88,12 @@ MeshData makeCylinder() {
     const Eigen::Vector3f n{0.0f, 0.0f, side};
     const auto centre = static_cast<std::uint32_t>(m.vertices.size());
     push(m, n, n, 0.5f, 0.5f, 0.0f);
-    for (int j = 0; j < kCylinderSegments; ++j) {
-      const float theta = 2.0f * pi * static_cast<float>(j) / kCylinderSegments;
+    for (int j = 0; j < segments; ++j) {
+      const float theta = 2.0f * pi * static_cast<float>(j) / static_cast<float>(segments);
       push(m, {std::cos(theta), std::sin(theta), side}, n, 0.5f, 0.5f, 0.0f);
     }
-    for (std::uint32_t j = 0; j < kCylinderSegments; ++j) {
-      const std::uint32_t a = centre + 1 + j, b = centre + 1 + (j + 1) % kCylinderSegments;
+    for (std::uint32_t j = 0; j < n_segments; ++j) {
+      const std::uint32_t a = centre + 1 + j, b = centre + 1 + (j + 1) % n_segments;
       if (side > 0)
         m.indices.insert(m.indices.end(), {centre, a, b});
       else
@@ -105,14 +105,15 @@ MeshData makeCylinder() {
 
 }  // namespace
 
-MeshData makeUnitMesh(MeshShape shape) {
+MeshData makeUnitMesh(MeshShape shape, int segments) {
+  segments = std::max(segments, 4);
   switch (shape) {
     case MeshShape::Box:
       return makeBox();
     case MeshShape::Sphere:
-      return makeSphere();
+      return makeSphere(segments + segments % 2);  // Even: as many stacks above as below.
     case MeshShape::Cylinder:
-      return makeCylinder();
+      return makeCylinder(segments);
   }
   return makeBox();
 }

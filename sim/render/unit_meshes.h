@@ -23,7 +23,8 @@ struct MeshData {
 /// Box: each face shows the whole texture, upright (image top towards +z; on the ±z faces
 /// towards +x) and unmirrored seen from outside. Cylinder: texture wrapped once round the side,
 /// its centre column facing +x, caps plain. Sphere: equirectangular, centre column facing +x,
-/// top row at +z.
-MeshData makeUnitMesh(MeshShape shape);
+/// top row at +z. `segments` (≥ 4) is the number of segments round the cylinder's axis and the
+/// sphere's slices (the sphere has half as many stacks); the box ignores it.
+MeshData makeUnitMesh(MeshShape shape, int segments);
 
 }  // namespace handover::sim::detail
