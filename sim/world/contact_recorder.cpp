@@ -75,7 +75,10 @@ void ContactRecorder::recordHumanContacts(double t_s) {
       continue;
     const BodyTag* part = a_human ? c.a : c.b;
     const BodyTag* other = a_human ? c.b : c.a;
-    const std::string_view other_name = other->owner == BodyOwner::Robot ? "robot" : other->name;
+    // Both branches string_views: a mixed ternary would make a temporary std::string.
+    const std::string_view other_name = other->owner == BodyOwner::Robot
+                                            ? std::string_view("robot")
+                                            : std::string_view(other->name);
     auto it = std::find_if(step_totals_.begin(), step_totals_.end(), [&](const StepTotal& s) {
       return s.part == part && s.other == other_name;
     });

@@ -102,7 +102,11 @@ void TestWorld::pushingThePalmReadsTheForce() {
   qInfo("sensor %.2f N, contact on the palm %.2f N", sensor, on_palm);
   QVERIFY2(std::abs(on_palm - 20.0) < 2.0, "the robot pushes the palm with about 20 N");
   QVERIFY2(std::abs(sensor - on_palm) < 0.1 * on_palm, "the wrist sensor reads it within 10 %");
-  QVERIFY(!world.contacts().humanContacts().empty());
+  // The push is on record as the robot's, on the palm.
+  const auto& log = world.contacts().humanContacts();
+  QVERIFY(std::any_of(log.begin(), log.end(), [](const HumanContactSample& c) {
+    return c.human_part == "human_palm" && c.other == "robot" && c.force_n > 15.0;
+  }));
   QVERIFY(world.contacts().maxHumanContactForce() >= on_palm);
 }
 
