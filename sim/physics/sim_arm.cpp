@@ -107,6 +107,29 @@ void SimArm::build() {
     return shapes_.back().get();
   };
 
+  // Finger pad collision: two spheres on the pad's centre line, touching the pad's inner and
+  // outer face planes, at 60 % of the half grip height above and below the pad centre. Against
+  // a flat face that is one contact point per sphere where a box pad gives four: half the
+  // contact rows (test_arm, gripping a box face-on: ~64 -> ~49 us per step). The two points, spaced
+  // along the tool axis, still resist the held object's turning about the closing axis, and the
+  // pair of pads resists the other rotations through friction. Measured: spheres nearer the pad
+  // ends shift the (statically indeterminate) squeeze towards one pad, up to 12 N of a 10 N grip;
+  // nearer the centre the held box tilts and slips more (0.2 mm at 50 %, 0.07 mm here).
+  // Trade-off: the pad's corners and its last ~4 mm at each end do not collide.
+  auto padShape = [this](const BodyGeometry& g) -> btCollisionShape* {
+    const Eigen::Vector3d half = g.parts.front().scale;  // the pad box, centred on the joint
+    auto compound = std::make_unique<btCompoundShape>(false, 2);
+    for (double side : {-1.0, 1.0}) {
+      shapes_.push_back(std::make_unique<btSphereShape>(half.y()));
+      const Eigen::Vector3d centre(0.0, 0.0, side * 0.6 * half.z());
+      compound->addChildShape(
+          toBtTransform(Eigen::Isometry3d(Eigen::Translation3d(centre - g.com_joint))),
+          shapes_.back().get());
+    }
+    shapes_.push_back(std::move(compound));
+    return shapes_.back().get();
+  };
+
   // Fixed base; its collision is the static pedestal below, so no base collider.
   body_ = std::make_unique<btMultiBody>(kNumLinks, 1.0, btVector3(0.1, 0.1, 0.1),
                                         /*fixedBase=*/true, /*canSleep=*/false);
@@ -148,7 +171,7 @@ void SimArm::build() {
   for (int i = 0; i < kNumLinks; ++i) {
     const BodyGeometry& g = geometry_.links[static_cast<std::size_t>(i)];
     auto col = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i);
-    col->setCollisionShape(bodyShape(g));
+    col->setCollisionShape(i >= kFingerLeftLink ? padShape(g) : bodyShape(g));
     col->setFriction(i >= kFingerLeftLink ? params_.gripper.pad_friction : kArmFriction);
     col->setRestitution(0.0);
     col->setActivationState(DISABLE_DEACTIVATION);
