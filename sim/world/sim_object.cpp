@@ -19,8 +19,10 @@ BodySpec bodySpecFor(const ObjectSpec& spec) {
 SimObject::SimObject(btDynamicsWorld& world, const ObjectSpec& spec,
                      const Eigen::Isometry3d& T_world_object)
     : spec_(spec), body_(std::make_unique<RigidBody>(world, bodySpecFor(spec), T_world_object)) {
-  // Small objects held in a hand must not fall asleep while the hand moves them.
-  body_->bt().setSleepingThresholds(0.005, 0.01);
+  // A resting object costs its contact rows every step until Bullet lets it sleep (2 s below
+  // these speeds); a held object never sleeps (the grip joins it to the always-awake palm, the
+  // gripper to the arm) and any touch wakes a sleeping one.
+  body_->bt().setSleepingThresholds(0.05, 0.1);
 }
 
 DrawItem SimObject::drawItem() const {
