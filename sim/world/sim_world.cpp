@@ -42,9 +42,12 @@ Eigen::Isometry3d standingOnTable(const ObjectSpec& spec, const Eigen::Vector2d&
   return T;
 }
 
-// Free spots on the table for objects, away from the place markers (scene_layout.cpp).
-const Eigen::Vector2d kTableSpots[] = {{0.55, 0.45}, {0.70, 0.58}, {0.60, 0.78},
-                                       {0.35, 0.80}, {0.78, 0.82}, {0.10, 0.45}};
+// Free spots on the table for objects, away from the place markers (scene_layout.cpp) and
+// ≥ 0.25 m apart and from the person's arm: the broadphase pads every box by 5 cm, and objects
+// whose padded boxes overlap share a simulation island, so one awake neighbour keeps them all
+// awake (costing their contact rows every step).
+const Eigen::Vector2d kTableSpots[] = {
+    {0.62, 0.50}, {0.80, 0.75}, {0.50, 0.85}, {0.22, 0.86}, {0.08, 0.45}};
 
 }  // namespace
 
@@ -117,7 +120,11 @@ void SimWorld::placeObjects(int table_objects) {
       break;
     if (spec.id == task.id || spec.size_m.x() > 0.14 || spec.size_m.y() > 0.14)
       continue;
-    add(spec, standingOnTable(spec, kTableSpots[spot++]));
+    // Set down at rest, it starts asleep: Bullet skips it until something touches it.
+    add(spec, standingOnTable(spec, kTableSpots[spot++]))
+        .body()
+        .bt()
+        .setActivationState(ISLAND_SLEEPING);
     ++placed;
   }
 }
