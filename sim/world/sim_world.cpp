@@ -120,11 +120,7 @@ void SimWorld::placeObjects(int table_objects) {
       break;
     if (spec.id == task.id || spec.size_m.x() > 0.14 || spec.size_m.y() > 0.14)
       continue;
-    // Set down at rest, it starts asleep: Bullet skips it until something touches it.
-    add(spec, standingOnTable(spec, kTableSpots[spot++]))
-        .body()
-        .bt()
-        .setActivationState(ISLAND_SLEEPING);
+    add(spec, standingOnTable(spec, kTableSpots[spot++]));
     ++placed;
   }
 }
