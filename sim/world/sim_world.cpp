@@ -177,14 +177,19 @@ void SimWorld::collectDrawItems(std::vector<DrawItem>& items) const {
 }
 
 void SimWorld::render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
-                      RgbdFrame& frame) {
+                      RgbdFrame& frame, cv::Mat& depth_out) {
   Renderer& r = renderer();
   draw_items_.clear();
   collectDrawItems(draw_items_);
   frame.stamp_s = time_s();
   frame.intrinsics = K;
   frame.T_world_camera = T_world_camera;
-  r.render(draw_items_, K, T_world_camera, lightingFor(lighting_), frame.bgr, frame.depth_m);
+  r.render(draw_items_, K, T_world_camera, lightingFor(lighting_), frame.bgr, depth_out);
+}
+
+void SimWorld::render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
+                      RgbdFrame& frame) {
+  render(K, T_world_camera, frame, frame.depth_m);
 }
 
 void SimWorld::renderEyeInHandIdeal(RgbdFrame& frame) {
@@ -196,10 +201,9 @@ void SimWorld::renderFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& fr
 }
 
 void SimWorld::renderEyeInHand(RgbdFrame& frame) {
-  render(kinectIntrinsics(), arm_->T_world_camera(), frame);
-  // The sensor models turn the ideal images into a Kinect's: depth noise, holes, range gate.
-  ideal_depth_.create(frame.depth_m.size(), CV_32FC1);
-  frame.depth_m.copyTo(ideal_depth_);
+  // The ideal depth goes to a buffer of our own; the sensor models turn it and the colour
+  // image into a Kinect's (depth noise, holes, range gate) in the caller's frame.
+  render(kinectIntrinsics(), arm_->T_world_camera(), frame, ideal_depth_);
   depth_model_->apply(ideal_depth_, frame.depth_m, frame_index_);
   rgb_noise_->apply(frame.bgr, frame_index_);
   ++frame_index_;

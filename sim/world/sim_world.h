@@ -84,6 +84,8 @@ class SimWorld {
   void placeObjects(int table_objects);
   Renderer& renderer();
   void render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame);
+  void render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame,
+              cv::Mat& depth_out);
 
   Scenario scenario_;
   std::uint64_t seed_;

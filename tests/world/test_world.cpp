@@ -62,6 +62,7 @@ class TestWorld : public QObject {
   void darknessKeepsDepth();
   void everyScenarioBuildsAndSteps();
   void cameraRunsAtThirtyHertz();
+  void eyeInHandDepthIsTheIdealThroughTheKinectModel();
   void fingersAcrossTheGraspAreaAreSeen();
   void groundTruthSaysWhoTouchesWhom();
 };
@@ -324,6 +325,33 @@ void TestWorld::fingersAcrossTheGraspAreaAreSeen() {
   qInfo("skin over the grasp area: fingers across %.2f, natural giver %.2f", across, normal);
   QVERIFY(across > 0.3);
   QVERIFY(normal < 0.1);
+}
+
+void TestWorld::eyeInHandDepthIsTheIdealThroughTheKinectModel() {
+  SimWorld world(loadScenario("natural-giver"));
+  world.stepFor(0.2);
+  RgbdFrame ideal, sensed;
+  world.renderEyeInHandIdeal(ideal);
+  world.renderEyeInHand(sensed);
+  int compared = 0, differ = 0, outliers = 0;
+  for (int v = 0; v < ideal.depth_m.rows; v += 4) {
+    for (int u = 0; u < ideal.depth_m.cols; u += 4) {
+      const float z = ideal.depth_m.at<float>(v, u), zs = sensed.depth_m.at<float>(v, u);
+      if (z > 0.0f && z < 0.4f)
+        QCOMPARE(zs, 0.0f);  // too near for a Kinect
+      if (z < 0.5f || z > 3.5f || zs == 0.0f)
+        continue;
+      ++compared;
+      if (zs != z)
+        ++differ;
+      // 5 σ of the axial noise plus a quantisation step (Khoshelham & Elberink 2012).
+      if (std::abs(zs - z) > 5 * 1.425e-3 * z * z + z * z / (8 * 580 * 0.075))
+        ++outliers;
+    }
+  }
+  QVERIFY(compared > 1000);
+  QVERIFY(differ > compared / 2);
+  QVERIFY(outliers < compared / 100);
 }
 
 void TestWorld::cameraRunsAtThirtyHertz() {
