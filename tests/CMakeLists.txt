@@ -14,7 +14,8 @@ function(handover_add_test name)
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}"
     TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;HANDOVER_RESOURCES=${CMAKE_SOURCE_DIR}/resources;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+    # QtTest aborts a test function after 5 min by default; a whole scenario under ASan takes longer.
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000;QT_QPA_PLATFORM=offscreen;HANDOVER_RESOURCES=${CMAKE_SOURCE_DIR}/resources;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
 endfunction()
 
 add_subdirectory(render)
