@@ -141,7 +141,12 @@ int main(int argc, char** argv) {
         world.contacts().maxHumanContactForce(), frames, dumped, dump ? " to " : "",
         dump ? dump->dir().c_str() : "");
     if (dump) {
+      QJsonObject peaks;
+      for (const auto& [pair, force] : world.contacts().peakForceByPair()) {
+        peaks[QString::fromStdString(pair)] = force;
+      }
       QJsonObject summary{{"scenario", QString::fromStdString(scenario.name)},
+                          {"peak_force_by_pair_n", peaks},
                           {"seconds", world.time_s()},
                           {"frames_dumped", dumped},
                           {"final_truth", truth}};

@@ -12,10 +12,6 @@ namespace {
 // Below this a contact is resting noise, not something a person would feel.
 constexpr double kHumanLogThresholdN = 0.05;
 
-std::string pairKey(const BodyTag& a, const BodyTag& b) {
-  return a.name < b.name ? a.name + "|" + b.name : b.name + "|" + a.name;
-}
-
 }  // namespace
 
 void ContactRecorder::tag(const btCollisionObject* object, BodyTag tag) {
@@ -58,7 +54,8 @@ void ContactRecorder::record(btDispatcher& dispatcher, double t_s, double dt_s) 
     c.point_world = point / touching_points;
     current_.push_back(c);
 
-    double& peak = peak_by_pair_[pairKey(*c.a, *c.b)];
+    // Keyed by tag address (stable until untag) so the hot path builds no strings.
+    double& peak = peak_by_pair_[std::minmax(c.a, c.b)];
     peak = std::max(peak, c.normal_force_n);
   }
   recordHumanContacts(t_s);
@@ -94,6 +91,16 @@ void ContactRecorder::recordHumanContacts(double t_s) {
     human_log_.push_back({t_s, s.part->name, std::string(s.other), s.force_n});
     max_human_force_n_ = std::max(max_human_force_n_, s.force_n);
   }
+}
+
+std::map<std::string, double> ContactRecorder::peakForceByPair() const {
+  std::map<std::string, double> named;
+  for (const auto& [pair, force] : peak_by_pair_) {
+    const auto [a, b] = std::minmax(pair.first->name, pair.second->name);
+    double& peak = named[a + "|" + b];
+    peak = std::max(peak, force);
+  }
+  return named;
 }
 
 double ContactRecorder::forceBetween(const btCollisionObject* x, const btCollisionObject* y) const {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace handover::sim {
@@ -59,7 +60,7 @@ class ContactRecorder {
   const std::vector<HumanContactSample>& humanContacts() const { return human_log_; }
   double maxHumanContactForce() const { return max_human_force_n_; }
   /// Largest force seen per pair "a|b" (names sorted) over the whole run.
-  const std::map<std::string, double>& peakForceByPair() const { return peak_by_pair_; }
+  std::map<std::string, double> peakForceByPair() const;
 
  private:
   struct StepTotal {
@@ -74,7 +75,7 @@ class ContactRecorder {
   BodyTag unknown_{"unknown", BodyOwner::Scene, -1};
   std::vector<Contact> current_;
   std::vector<HumanContactSample> human_log_;
-  std::map<std::string, double> peak_by_pair_;
+  std::map<std::pair<const BodyTag*, const BodyTag*>, double> peak_by_pair_;
   double max_human_force_n_ = 0.0;
 };
 

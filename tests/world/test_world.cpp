@@ -188,6 +188,13 @@ void TestWorld::giverLetsGoAfterTheRobotGrips() {
   world.stepFor(1.0);
   QVERIFY(world.taskObject().T_world_object().translation().z() > kTableTopZ);
   QVERIFY(world.human().held() == nullptr);
+  // The run's peak per pair names the grip, names sorted.
+  const std::string grip_pair =
+      "finger_left|object:" + std::to_string(world.taskObject().spec().id) + ":" +
+      world.taskObject().spec().name;
+  const auto peaks = world.contacts().peakForceByPair();
+  QVERIFY(peaks.count(grip_pair) == 1);
+  QVERIFY(peaks.at(grip_pair) > 5.0);
 }
 
 void TestWorld::neverReleasingGiverKeepsHolding() {
