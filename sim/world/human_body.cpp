@@ -200,7 +200,6 @@ void HumanBody::release() {
 void HumanBody::applyIntent(const HumanIntent& intent, double dt_s,
                             std::span<SimObject* const> objects) {
   dt_s_ = dt_s;
-  activity_ = intent.activity;
   fingers_across_ = intent.fingers_across_grasp_area;
 
   // Fingers move at a human pace.

@@ -70,7 +70,6 @@ class HumanBody {
   double closure() const { return closure_; }
   /// Object currently held by the grip; nullptr when the hand is empty.
   const SimObject* held() const { return held_; }
-  std::string_view activity() const { return activity_; }
 
   /// Every body part as drawn; the face texture id is set by the world once the renderer exists.
   void appendDrawItems(std::vector<DrawItem>& items, int face_texture) const;
@@ -100,7 +99,6 @@ class HumanBody {
   double dt_s_ = 1e-3;
   double closure_ = 0.0;
   bool fingers_across_ = false;
-  std::string_view activity_ = "idle";
 
   SimObject* held_ = nullptr;
   std::unique_ptr<btFixedConstraint> grip_;

@@ -60,9 +60,6 @@ class SimWorld {
   /// The object the scenario's task is about (held by a giver, on the table for to-human).
   const SimObject& taskObject() const { return *task_object_; }
   const ContactRecorder& contacts() const { return contacts_; }
-  const std::vector<ObjectSpec>& catalog() const { return catalog_; }
-  BulletWorld& physics() { return physics_; }
-  const StaticScene& scene() const { return *scene_; }
 
   /// True once per camera period (30 Hz): the step after which a real camera would deliver.
   bool cameraFrameDue() const;
@@ -78,7 +75,6 @@ class SimWorld {
 
   /// Everything a camera could see, as draw items (for any renderer).
   void collectDrawItems(std::vector<DrawItem>& items) const;
-  LightingPreset lighting() const { return lighting_; }
 
  private:
   void placeObjects(int table_objects);
