@@ -1,5 +1,5 @@
-# The embedded engine: no widgets. Only value types of the robot seam exist so far;
-# vision, control, safety and task phases land here in their own issues.
+# The embedded engine: no widgets. The robot seam's value types and vision (issue 3) so far;
+# control, safety and task phases land here in their own issues.
 add_library(handover_engine
   robot/camera_intrinsics.cpp
   robot/camera_intrinsics.h
@@ -7,4 +7,6 @@ add_library(handover_engine
   robot/spatial.h
 )
 target_include_directories(handover_engine PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(handover_engine PUBLIC Eigen3::Eigen opencv_core)
+target_link_libraries(handover_engine PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
+  opencv_imgcodecs opencv_features2d opencv_calib3d opencv_objdetect opencv_ml)
+add_subdirectory(vision)

@@ -440,6 +440,7 @@ void SimArm::appendDrawItems(std::vector<DrawItem>& items) const {
     item.T_world_body = T_world_joint * part.T_joint_part;
     item.scale = part.scale;
     item.material.albedo_rgb = part.albedo;
+    item.label = SceneLabel::Robot;
     items.push_back(item);
   };
   for (const ShapePart& part : geometry_.pedestal) {

@@ -11,6 +11,20 @@ namespace handover::sim {
 /// (scale = {radius, radius, half-height}).
 enum class MeshShape { Box, Sphere, Cylinder };
 
+/// What a drawn pixel shows, for ground-truth label images (the renderer ignores it).
+enum class SceneLabel : unsigned char {
+  Background = 0,  ///< Nothing drawn.
+  Scene = 1,       ///< Table, conveyor, wall, floor, obstacles.
+  Robot = 2,       ///< Arm, gripper, fingers.
+  TaskObject = 3,  ///< The object the scenario's task is about.
+  OtherObject = 4,
+  Hand = 5,     ///< The active palm and its fingers (also fingers across a held object).
+  Forearm = 6,  ///< The active forearm (bare skin).
+  Face = 7,
+  Body = 8,  ///< Everything else of the person: torso, legs, head, neck, the resting arm.
+};
+constexpr int kSceneLabelCount = 9;
+
 struct Material {
   Eigen::Vector3f albedo_rgb{0.7f, 0.7f, 0.7f};  ///< Linear 0..1; multiplied with the texture.
   int texture = -1;                              ///< Renderer::addTexture id, -1 for none.
@@ -24,6 +38,7 @@ struct DrawItem {
   Material material;
   bool visible_in_depth = true;  ///< False for what a depth sensor does not see (glass).
   bool visible = true;           ///< False for what no camera sees at all.
+  SceneLabel label = SceneLabel::Scene;
 };
 
 }  // namespace handover::sim

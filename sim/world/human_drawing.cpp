@@ -46,7 +46,9 @@ void appendFinger(std::vector<DrawItem>& items, const Eigen::Isometry3d& T_world
   const Eigen::Vector3d half1(l1 / 2, kFingerWidth / 2, kFingerThickness / 2);
   const Eigen::Vector3d half2(l2 / 2, kFingerWidth / 2 * 0.9, kFingerThickness / 2 * 0.9);
   items.push_back(box(T_world_palm * T1, half1, rgb));
+  items.back().label = SceneLabel::Hand;
   items.push_back(box(T_world_palm * T2, half2, rgb));
+  items.back().label = SceneLabel::Hand;
 }
 
 }  // namespace
@@ -58,22 +60,27 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
   const Eigen::Vector3f trousers(0.18f, 0.18f, 0.22f);
   const Eigen::Vector3f hair(0.15f, 0.10f, 0.07f);
 
-  auto drawn = [](const RigidBody& body, const Eigen::Vector3f& rgb) {
+  auto drawn = [](const RigidBody& body, const Eigen::Vector3f& rgb,
+                  SceneLabel label = SceneLabel::Body) {
     Material m;
     m.albedo_rgb = rgb;
     m.specular = 0.05f;
-    return body.drawItem(m);
+    DrawItem item = body.drawItem(m);
+    item.label = label;
+    return item;
   };
   items.push_back(drawn(*legs_, trousers));
   items.push_back(drawn(*torso_, shirt));
   items.push_back(drawn(*neck_, skin));
   items.push_back(drawn(*head_, hair));
   items.push_back(drawn(*upper_arm_, shirt));
-  items.push_back(drawn(*forearm_, skin));  // short sleeves: the forearm is bare skin (000 Fig. 4)
+  items.push_back(
+      drawn(*forearm_, skin,
+            SceneLabel::Forearm));  // short sleeves: the forearm is bare skin (000 Fig. 4)
   items.push_back(drawn(*rest_upper_arm_, shirt));
   items.push_back(drawn(*rest_forearm_, skin));
   items.push_back(drawn(*rest_hand_, skin));
-  items.push_back(drawn(*palm_, hand));
+  items.push_back(drawn(*palm_, hand, SceneLabel::Hand));
 
   // Face: a textured plate on the front of the head, which turns with the head.
   DrawItem face = box(T_world_face(), {0.012, 0.085, 0.105}, Eigen::Vector3f(1.0f, 1.0f, 1.0f));
@@ -82,6 +89,7 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
   } else {
     face.material.albedo_rgb = skin;
   }
+  face.label = SceneLabel::Face;
   items.push_back(face);
 
   // Fingers: four across the palm's y, the thumb on the side human_geometry.h names.
@@ -113,6 +121,7 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
           to_robot_world * front + T_world_object.linear().col(2) * ((i - 1) * 0.024 + 0.02);
       items.push_back(box(T, {kFingerThickness / 2, half.y() * 0.9, kFingerWidth / 2}, hand));
       items.back().T_world_body.linear() = params_.T_world_human.linear();
+      items.back().label = SceneLabel::Hand;
     }
   }
 }

@@ -171,8 +171,11 @@ Renderer& SimWorld::renderer() {
 void SimWorld::collectDrawItems(std::vector<DrawItem>& items) const {
   scene_->appendDrawItems(items);
   arm_->appendDrawItems(items);
-  for (const auto& object : objects_)
+  for (const auto& object : objects_) {
     items.push_back(object->drawItem());
+    items.back().label =
+        object.get() == task_object_ ? SceneLabel::TaskObject : SceneLabel::OtherObject;
+  }
   human_->appendDrawItems(items, face_texture_);
 }
 
@@ -207,6 +210,46 @@ void SimWorld::renderEyeInHand(RgbdFrame& frame) {
   depth_model_->apply(ideal_depth_, frame.depth_m, frame_index_);
   rgb_noise_->apply(frame.bgr, frame_index_);
   ++frame_index_;
+}
+
+void SimWorld::renderSensedFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame) {
+  render(kinectIntrinsics(), T_world_camera, frame, ideal_depth_);
+  depth_model_->apply(ideal_depth_, frame.depth_m, frame_index_);
+  rgb_noise_->apply(frame.bgr, frame_index_);
+  ++frame_index_;
+}
+
+void SimWorld::renderLabels(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
+                            cv::Mat& labels) {
+  // A pixel shows label L where the scene's nearest surface is one of L's: render the whole
+  // scene's depth, then each label's items alone, and keep the pixels whose depths agree.
+  Renderer& r = renderer();
+  draw_items_.clear();
+  collectDrawItems(draw_items_);
+  const Lighting light = lightingFor(lighting_);
+  cv::Mat full_depth;
+  r.render(draw_items_, K, T_world_camera, light, label_bgr_, full_depth);
+  labels.create(K.height, K.width, CV_8UC1);
+  labels.setTo(static_cast<int>(SceneLabel::Background));
+  for (int l = 1; l < kSceneLabelCount; ++l) {
+    label_items_.clear();
+    for (const DrawItem& item : draw_items_) {
+      if (static_cast<int>(item.label) == l && item.visible_in_depth)
+        label_items_.push_back(item);
+    }
+    if (label_items_.empty())
+      continue;
+    r.render(label_items_, K, T_world_camera, light, label_bgr_, label_depth_);
+    for (int v = 0; v < K.height; ++v) {
+      const float* full = full_depth.ptr<float>(v);
+      const float* own = label_depth_.ptr<float>(v);
+      unsigned char* out = labels.ptr<unsigned char>(v);
+      for (int u = 0; u < K.width; ++u) {
+        if (own[u] > 0.0f && std::abs(own[u] - full[u]) <= 1e-4f * full[u])
+          out[u] = static_cast<unsigned char>(l);
+      }
+    }
+  }
 }
 
 Eigen::Isometry3d SimWorld::T_world_overview() {

@@ -69,6 +69,13 @@ class SimWorld {
   void renderEyeInHandIdeal(RgbdFrame& frame);
   /// The eye-in-hand camera's ideal image as if it were at T_world_camera (tests, tools).
   void renderFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame);
+  /// The eye-in-hand camera's sensed image (Kinect models applied) as if it were at
+  /// T_world_camera: vision tests view the hand from chosen poses without driving the arm.
+  void renderSensedFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame);
+  /// Ground-truth labels (CV_8UC1 of SceneLabel) of what each pixel of an ideal frame from
+  /// T_world_camera shows. Costs one depth render per label present (~3 ms each).
+  void renderLabels(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
+                    cv::Mat& labels);
   /// The operator's fixed overview of the scene (no depth noise model).
   void renderOverview(RgbdFrame& frame);
   static Eigen::Isometry3d T_world_overview();
@@ -107,7 +114,9 @@ class SimWorld {
   double camera_period_s_;
   long steps_ = 0;
   std::vector<DrawItem> draw_items_;
+  std::vector<DrawItem> label_items_;
   cv::Mat ideal_depth_;
+  cv::Mat label_bgr_, label_depth_;
 };
 
 }  // namespace handover::sim
