@@ -5,3 +5,11 @@ foreach(bench_name bench_render bench_sim)
     target_link_libraries(${bench_name} PRIVATE handover_sim)
   endif()
 endforeach()
+
+# Vision: one bench per family of detectors, on simulator frames (the test fixture makes them).
+foreach(part surface skin wrist pointing herb tracking)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_vision_${part}.cpp)
+    add_executable(bench_vision_${part} bench_vision_${part}.cpp)
+    target_link_libraries(bench_vision_${part} PRIVATE handover_vision_${part} vision_scene)
+  endif()
+endforeach()

@@ -2,6 +2,8 @@
 # sources to the engine library. No widgets, no simulator: frames come from any source.
 target_sources(handover_engine PRIVATE
   frame_check.cpp
+  grasp_area.cpp
+  grasp_area.h
   frame_check.h
   vision_packet.h
   vision_status.cpp

@@ -2,6 +2,7 @@
 #include <QTest>
 
 #include "engine/vision/frame_check.h"
+#include "engine/vision/grasp_area.h"
 #include "engine/vision/vision_status.h"
 #include "tests/vision/common/vision_scene.h"
 
@@ -15,7 +16,73 @@ class TestVisionCore : public QObject {
   void badFramesAreNamed();
   void sanitizeTurnsHolesIntoZero();
   void labelsShowTheHeldObjectInFrontOfTheHand();
+  void graspAreaOfARectangleIsAnalytic();
+  void graspAreaIsTheNarrowBandOfATee();
+  void graspAreaOfTheRealHeldObject();
 };
+
+void TestVisionCore::graspAreaOfARectangleIsAnalytic() {
+  const CameraIntrinsics K = kinectIntrinsics();
+  cv::Mat1f depth(480, 640, 1.0f);
+  cv::Mat1b mask(480, 640, static_cast<unsigned char>(0));
+  mask(cv::Rect(300, 200, 40, 100)).setTo(255);
+  depth(cv::Rect(310, 250, 5, 5)).setTo(0.9f);  // a nearer bump inside
+  vision::GraspAreaWorkspace ws;
+  const vision::GraspArea ga = vision::measureGraspArea(mask, depth, K, {}, ws);
+  QVERIFY(ga.graspable);
+  QCOMPARE(ga.band_px, cv::Rect(300, 200, 40, 100));
+  QVERIFY(std::abs(ga.width_m - 40.0 / K.fx) < 1e-9);
+  QVERIFY(std::abs(ga.height_m - 100.0 / K.fy) < 1e-9);
+  // 000 Eq. 5: x of the left point, y of the upper point, z of the nearest point.
+  QVERIFY(std::abs(ga.p_camera_tracking.x() - (300 - K.cx) / K.fx) < 1e-9);
+  QVERIFY(std::abs(ga.p_camera_tracking.y() - (200 - K.cy) / K.fy) < 1e-9);
+  QVERIFY(std::abs(ga.p_camera_tracking.z() - 0.9) < 1e-6);
+  // 60 px at 1 m is 11.4 cm: wider than Grip_width.
+  mask(cv::Rect(280, 200, 80, 100)).setTo(255);
+  QVERIFY(!vision::measureGraspArea(mask, depth, K, {}, ws).graspable);
+  // Nothing with depth: no point, not graspable.
+  depth.setTo(0.0f);
+  const vision::GraspArea none = vision::measureGraspArea(mask, depth, K, {}, ws);
+  QVERIFY(!none.graspable);
+  QCOMPARE(none.p_camera_tracking, Eigen::Vector3d::Zero().eval());
+}
+
+void TestVisionCore::graspAreaIsTheNarrowBandOfATee() {
+  // A tee at 0.8 m: a 20 cm wide cap over a 5 cm wide, 12 cm tall stem. GA is the stem.
+  const CameraIntrinsics K = kinectIntrinsics();
+  const double z = 0.8;
+  cv::Mat1f depth(480, 640, static_cast<float>(z));
+  cv::Mat1b mask(480, 640, static_cast<unsigned char>(0));
+  auto px = [&](double m) { return static_cast<int>(std::round(m * K.fx / z)); };
+  mask(cv::Rect(320 - px(0.10), 150, px(0.20), px(0.03))).setTo(255);
+  const int stem_top = 150 + px(0.03);
+  mask(cv::Rect(320 - px(0.025), stem_top, px(0.05), px(0.12))).setTo(255);
+  vision::GraspAreaWorkspace ws;
+  const vision::GraspArea ga = vision::measureGraspArea(mask, depth, K, {}, ws);
+  QVERIFY(ga.graspable);
+  QCOMPARE(ga.band_px.y, stem_top);
+  QVERIFY2(std::abs(ga.height_m - 0.12) < 0.003, qPrintable(QString::number(ga.height_m)));
+  QVERIFY2(std::abs(ga.width_m - 0.05) < 0.003, qPrintable(QString::number(ga.width_m)));
+  QVERIFY(ga.object_width_m > 0.19);
+  // A cap alone (3 cm tall, 20 cm wide) has no grasp area.
+  mask(cv::Rect(0, stem_top, 640, 480 - stem_top)).setTo(0);
+  QVERIFY(!vision::measureGraspArea(mask, depth, K, {}, ws).graspable);
+}
+
+void TestVisionCore::graspAreaOfTheRealHeldObject() {
+  // The purple box (6 × 6 × 15 cm) held upright, seen from 0.8 m: graspable, and the true
+  // mask with the ideal depth gives its true size.
+  test::VisionScene scene;
+  test::SceneView view;
+  scene.view(test::VisionScene::cameraFacing(scene.taskObjectCentre(), 0.8), view);
+  vision::GraspAreaWorkspace ws;
+  const vision::GraspArea ga = vision::measureGraspArea(
+      view.maskOf(sim::SceneLabel::TaskObject), view.ideal_depth_m, view.frame.intrinsics, {}, ws);
+  QVERIFY(ga.graspable);
+  QVERIFY2(ga.object_height_m > 0.10 && ga.object_height_m < 0.16,
+           qPrintable(QString::number(ga.object_height_m)));
+  QVERIFY2(ga.width_m > 0.05 && ga.width_m < 0.09, qPrintable(QString::number(ga.width_m)));
+}
 
 void TestVisionCore::badFramesAreNamed() {
   RgbdFrame f;
