@@ -2,7 +2,7 @@
 
 namespace handover::vision {
 
-std::string_view toString(VisionStatus status) {
+std::string_view statusName(VisionStatus status) {
   switch (status) {
     case VisionStatus::InvalidInput:
       return "invalid_input";

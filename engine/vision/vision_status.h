@@ -24,8 +24,9 @@ enum class VisionStatus : int {
   Degraded = 5,
 };
 
-/// Short stable name ("hand_only", …) used in JSON, CSV and logs.
-std::string_view toString(VisionStatus status);
+/// Short stable name ("hand_only", …) used in JSON, CSV and logs. (Not `toString`: QTest
+/// would find it by ADL and expect a char*.)
+std::string_view statusName(VisionStatus status);
 /// True when the packet's point may be servoed to (found now, or a degraded estimate).
 constexpr bool hasTarget(VisionStatus s) {
   return s != VisionStatus::InvalidInput && s != VisionStatus::Lost;

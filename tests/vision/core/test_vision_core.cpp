@@ -116,7 +116,7 @@ void TestVisionCore::sanitizeTurnsHolesIntoZero() {
   QCOMPARE(out(0, 1), 0.0f);
   QCOMPARE(out(0, 2), 0.0f);
   QCOMPARE(out(1, 1), 0.8f);
-  QCOMPARE(toString(VisionStatus::Degraded), std::string_view("degraded"));
+  QCOMPARE(statusName(VisionStatus::Degraded), std::string_view("degraded"));
 }
 
 void TestVisionCore::labelsShowTheHeldObjectInFrontOfTheHand() {
