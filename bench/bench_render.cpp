@@ -14,12 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "sim/render/depth_io.h"
+#include "engine/robot/depth_io.h"
 #include "sim/render/kinect_model.h"
 #include "sim/render/renderer.h"
 #include "sim/render/textures.h"
 
 using handover::CameraIntrinsics;
+using namespace handover;
 using namespace handover::sim;
 
 namespace {

@@ -3,6 +3,8 @@
 add_library(handover_engine
   robot/camera_intrinsics.cpp
   robot/camera_intrinsics.h
+  robot/depth_io.cpp
+  robot/depth_io.h
   robot/rgbd_frame.h
   robot/spatial.h
 )

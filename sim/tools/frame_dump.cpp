@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
-#include "sim/render/depth_io.h"
+#include "engine/robot/depth_io.h"
 
 namespace handover::sim {
 namespace {

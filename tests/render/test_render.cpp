@@ -10,12 +10,13 @@
 #include <optional>
 #include <vector>
 
-#include "sim/render/depth_io.h"
+#include "engine/robot/depth_io.h"
 #include "sim/render/kinect_model.h"
 #include "sim/render/renderer.h"
 #include "sim/render/textures.h"
 
 using handover::CameraIntrinsics;
+using namespace handover;
 using namespace handover::sim;
 
 namespace {

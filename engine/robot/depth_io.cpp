@@ -1,10 +1,10 @@
-#include "sim/render/depth_io.h"
+#include "engine/robot/depth_io.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace handover::sim {
+namespace handover {
 
 void writeDepthPngMm(const std::filesystem::path& path, const cv::Mat& depth_m) {
   if (depth_m.type() != CV_32FC1) {
@@ -50,4 +50,4 @@ void colourMapDepth(const cv::Mat& depth_m, cv::Mat& bgr_out, float min_m, float
   bgr_out.setTo(cv::Scalar::all(0), depth_m <= 0.0f);
 }
 
-}  // namespace handover::sim
+}  // namespace handover

@@ -1,11 +1,11 @@
 #pragma once
-// Depth images on disk and on screen: 16-bit millimetre PNGs (the TUM / Kinect convention) and a
-// colour map for viewing.
+// Depth images on disk and on screen: 16-bit millimetre PNGs (the TUM / Kinect convention, as
+// the simulator dumps them and the vision tools read them) and a colour map for viewing.
 
 #include <filesystem>
 #include <opencv2/core.hpp>
 
-namespace handover::sim {
+namespace handover {
 
 /// CV_32FC1 metres → 16-bit PNG of millimetres (rounded, clamped to 65535; 0 = no reading).
 /// Throws std::runtime_error naming the path if it cannot be written.
@@ -19,4 +19,4 @@ cv::Mat readDepthPngMm(const std::filesystem::path& path);
 void colourMapDepth(const cv::Mat& depth_m, cv::Mat& bgr_out, float min_m = 0.4f,
                     float max_m = 4.0f);
 
-}  // namespace handover::sim
+}  // namespace handover
