@@ -170,7 +170,8 @@ Renderer& SimWorld::renderer() {
 
 void SimWorld::collectDrawItems(std::vector<DrawItem>& items) const {
   scene_->appendDrawItems(items);
-  arm_->appendDrawItems(items);
+  if (robot_visible_)
+    arm_->appendDrawItems(items);
   for (const auto& object : objects_) {
     items.push_back(object->drawItem());
     items.back().label =

@@ -80,6 +80,10 @@ class SimWorld {
   void renderOverview(RgbdFrame& frame);
   static Eigen::Isometry3d T_world_overview();
 
+  /// Leaves the robot out of every camera image: vision tests place the eye-in-hand camera
+  /// anywhere, and a wrist camera never sees its own arm where the fixture parks it.
+  void setRobotVisible(bool visible) { robot_visible_ = visible; }
+
   /// Everything a camera could see, as draw items (for any renderer).
   void collectDrawItems(std::vector<DrawItem>& items) const;
 
@@ -113,6 +117,7 @@ class SimWorld {
   std::uint64_t frame_index_ = 0;
   double camera_period_s_;
   long steps_ = 0;
+  bool robot_visible_ = true;
   std::vector<DrawItem> draw_items_;
   std::vector<DrawItem> label_items_;
   cv::Mat ideal_depth_;

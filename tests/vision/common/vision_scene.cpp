@@ -27,6 +27,7 @@ VisionScene::VisionScene(const VisionSceneOptions& options)
   Vector6d q = sim::ArmParams{}.home_q;
   q[0] += std::numbers::pi;
   world_->arm().resetJointPositions(q);
+  world_->setRobotVisible(false);
   world_->stepFor(options.settle_s);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Test fixture for the vision suites: a simulated world whose human holds out a hand (with or
 // without an object), viewed by the eye-in-hand camera from any pose, with ground truth.
-// The arm is folded away so that only the camera's pose matters; its own fingers are not in
-// view (a real wrist camera sees at most the finger tips at the image bottom).
+// The arm is folded away and not drawn, so that only the camera's pose matters (a real wrist
+// camera sees at most its finger tips at the image bottom, never its own arm).
 
 #include <Eigen/Geometry>
 #include <memory>

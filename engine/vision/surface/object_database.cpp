@@ -1,0 +1,352 @@
+#include "engine/vision/surface/object_database.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <system_error>
+
+#include "engine/vision/frame_check.h"
+
+namespace handover::vision {
+namespace {
+
+constexpr int kFormat = 1;
+constexpr int kMinFeatures = 8;  // a homography needs 4; RANSAC wants a margin
+
+bool equalsNoCase(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+cv::Mat pointsToMat(const std::vector<cv::Point2f>& pts) {
+  return cv::Mat(static_cast<int>(pts.size()), 2, CV_32F, const_cast<cv::Point2f*>(pts.data()))
+      .clone();
+}
+
+std::vector<cv::Point2f> matToPoints(const cv::Mat& m, const std::string& what) {
+  if (m.empty())
+    return {};
+  if (m.cols != 2 || m.type() != CV_32F)
+    throw std::runtime_error(what + " must be an N×2 float matrix");
+  std::vector<cv::Point2f> pts(static_cast<std::size_t>(m.rows));
+  for (int i = 0; i < m.rows; ++i)
+    pts[static_cast<std::size_t>(i)] = {m.at<float>(i, 0), m.at<float>(i, 1)};
+  return pts;
+}
+
+/// Writes through a temporary sibling and renames it over `file` (atomic on POSIX). The
+/// temporary keeps the extension so FileStorage picks the same format.
+template <typename WriteFn>
+void writeAtomically(const std::filesystem::path& file, WriteFn&& write) {
+  const std::filesystem::path tmp =
+      file.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + file.filename().string());
+  try {
+    write(tmp);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot replace " + file.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace
+
+std::array<cv::Point2f, 4> ObjectView::imageCorners() const {
+  const auto w = static_cast<float>(image_size.width), h = static_cast<float>(image_size.height);
+  return {cv::Point2f(0, 0), cv::Point2f(w, 0), cv::Point2f(w, h), cv::Point2f(0, h)};
+}
+
+const ObjectEntry* ObjectDatabase::find(std::string_view id_or_name) const {
+  if (id_or_name.empty())
+    return nullptr;
+  int id = -1;
+  const auto [end, ec] =
+      std::from_chars(id_or_name.data(), id_or_name.data() + id_or_name.size(), id);
+  const bool numeric = ec == std::errc() && end == id_or_name.data() + id_or_name.size();
+  for (const ObjectEntry& e : entries_) {
+    if (numeric ? e.id == id : equalsNoCase(e.name, id_or_name))
+      return &e;
+  }
+  return nullptr;
+}
+
+ObjectEntry& ObjectDatabase::entryFor(int id, const std::string& name) {
+  if (id < 0)
+    throw std::invalid_argument("object id must be >= 0, got " + std::to_string(id));
+  if (name.empty())
+    throw std::invalid_argument("object name is empty");
+  for (ObjectEntry& e : entries_) {
+    if (e.id == id) {
+      if (!equalsNoCase(e.name, name))
+        throw std::invalid_argument("object id " + std::to_string(id) + " is already '" + e.name +
+                                    "', not '" + name + "'");
+      return e;
+    }
+    if (equalsNoCase(e.name, name))
+      throw std::invalid_argument("object name '" + name + "' already has id " +
+                                  std::to_string(e.id));
+  }
+  entries_.push_back({});
+  entries_.back().id = id;
+  entries_.back().name = name;
+  return entries_.back();
+}
+
+void ObjectDatabase::buildIndex(ObjectEntry& entry) {
+  entry.row_view.clear();
+  entry.row_feature.clear();
+  std::vector<cv::Mat> blocks;
+  for (std::size_t v = 0; v < entry.views.size(); ++v) {
+    blocks.push_back(entry.views[v].descriptors);
+    for (int i = 0; i < entry.views[v].descriptors.rows; ++i) {
+      entry.row_view.push_back(static_cast<int>(v));
+      entry.row_feature.push_back(i);
+    }
+  }
+  cv::vconcat(blocks, entry.all_descriptors);
+  // 4 randomised kd-trees: FLANN's usual choice for SIFT (Muja & Lowe).
+  entry.index =
+      std::make_shared<cv::flann::Index>(entry.all_descriptors, cv::flann::KDTreeIndexParams(4));
+}
+
+void ObjectDatabase::addImage(int id, const std::string& name, const std::string& face,
+                              const cv::Mat& bgr, double width_m, double height_m,
+                              const cv::Mat& mask, const std::string& image_file) {
+  if (bgr.empty())
+    throw std::invalid_argument("image of '" + name + "' is empty");
+  if (!mask.empty() && (mask.size() != bgr.size() || mask.type() != CV_8UC1))
+    throw std::invalid_argument("mask of '" + name + "' must be CV_8UC1 and the image's size");
+  ObjectView view;
+  view.face = face;
+  view.image_file = image_file;
+  view.image_size = bgr.size();
+  view.width_m = width_m;
+  view.height_m = height_m;
+  cv::Mat gray;
+  toDetectionGray(bgr, gray);
+  // Features at several scales of the image: an object seen from 0.4–0.8 m is often a third
+  // of its database image's size, and a small face's fine print only survives as the coarse
+  // blobs a downscaled image shows (SIFT's own pyramid starts from the full-size image).
+  const cv::Ptr<cv::SIFT> sift = makeSift(SiftParams{}, kMaxFeaturesPerImage);
+  std::vector<cv::Mat> blocks;
+  for (const double scale : kDatabaseScales) {
+    cv::Mat g = gray, m = mask;
+    if (scale != 1.0) {
+      const cv::Size size(static_cast<int>(std::lround(gray.cols * scale)),
+                          static_cast<int>(std::lround(gray.rows * scale)));
+      if (std::min(size.width, size.height) < 24)
+        continue;
+      cv::resize(gray, g, size, 0, 0, cv::INTER_AREA);
+      if (!mask.empty())
+        cv::resize(mask, m, size, 0, 0, cv::INTER_NEAREST);
+    }
+    std::vector<cv::KeyPoint> keypoints;
+    cv::Mat descriptors;
+    sift->detectAndCompute(g, m, keypoints, descriptors);
+    for (const cv::KeyPoint& k : keypoints)
+      view.keypoints_px.push_back(k.pt * static_cast<float>(1.0 / scale));
+    if (!descriptors.empty())
+      blocks.push_back(descriptors);
+  }
+  if (static_cast<int>(view.keypoints_px.size()) < kMinFeatures)
+    throw std::invalid_argument(
+        "image of '" + name + "' has only " + std::to_string(view.keypoints_px.size()) +
+        " SIFT features (needs " + std::to_string(kMinFeatures) + "): too little texture");
+  cv::vconcat(blocks, view.descriptors);
+  if (mask.empty()) {
+    const auto c = view.imageCorners();
+    view.outline_px.assign(c.begin(), c.end());
+    view.centre_px = {bgr.cols / 2.0f, bgr.rows / 2.0f};
+  } else {
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    const auto largest = std::max_element(
+        contours.begin(), contours.end(),
+        [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
+    std::vector<cv::Point> poly;
+    cv::approxPolyDP(*largest, poly, 2.0, true);
+    for (const cv::Point& p : poly)
+      view.outline_px.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    const cv::Moments m = cv::moments(mask, true);
+    view.centre_px = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
+  }
+  ObjectEntry& entry = entryFor(id, name);
+  entry.views.push_back(std::move(view));
+  buildIndex(entry);
+}
+
+void ObjectDatabase::addFromView(int id, const std::string& name, const RgbdFrame& frame,
+                                 const cv::Mat& mask) {
+  if (const std::string bad = checkFrame(frame, FrameNeeds::Rgb); !bad.empty())
+    throw std::invalid_argument("cannot teach '" + name + "': " + bad);
+  if (mask.empty() || mask.type() != CV_8UC1 || mask.size() != frame.bgr.size())
+    throw std::invalid_argument("cannot teach '" + name +
+                                "': the mask must be CV_8UC1 and the frame's size");
+  const cv::Rect box = cv::boundingRect(mask);
+  if (box.area() < 16 * 16)
+    throw std::invalid_argument("cannot teach '" + name + "': the mask is empty or tiny");
+  const cv::Rect crop =
+      (box + cv::Size(16, 16) - cv::Point(8, 8)) & cv::Rect(0, 0, frame.bgr.cols, frame.bgr.rows);
+  // Metric size from depth: the view's extent at the median depth of the object (a face seen
+  // roughly square-on, as the operator shows it).
+  double width_m = 0.0, height_m = 0.0;
+  if (!frame.depth_m.empty() && checkFrame(frame, FrameNeeds::RgbAndDepth).empty()) {
+    cv::Mat1f depth;
+    sanitizeDepth(frame.depth_m, depth);
+    std::vector<float> z;
+    for (int v = box.y; v < box.br().y; ++v)
+      for (int u = box.x; u < box.br().x; ++u)
+        if (mask.at<unsigned char>(v, u) != 0 && depth(v, u) > 0.0f)
+          z.push_back(depth(v, u));
+    if (z.size() >= 16) {
+      std::nth_element(z.begin(), z.begin() + static_cast<long>(z.size() / 2), z.end());
+      const double z_med = z[z.size() / 2];
+      width_m = crop.width * z_med / frame.intrinsics.fx;
+      height_m = crop.height * z_med / frame.intrinsics.fy;
+    }
+  }
+  const cv::Mat image = frame.bgr(crop).clone();
+  const ObjectEntry* existing = find(std::to_string(id));
+  const std::string file = "taught-" + std::to_string(id) + "-" +
+                           std::to_string(existing ? existing->views.size() : 0) + ".png";
+  addImage(id, name, "taught", image, width_m, height_m, mask(crop).clone(), file);
+  entryFor(id, name).views.back().image = image;
+}
+
+ObjectDatabase ObjectDatabase::fromImage(const cv::Mat& bgr, int id, std::string name,
+                                         double width_m, double height_m) {
+  ObjectDatabase db;
+  db.addImage(id, name, "photo", bgr, width_m, height_m);
+  return db;
+}
+
+void ObjectDatabase::save(const std::filesystem::path& dir) const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  for (const ObjectEntry& e : entries_)
+    for (const ObjectView& v : e.views)
+      if (!v.image.empty() && !v.image_file.empty())
+        writeAtomically(dir / v.image_file, [&](const std::filesystem::path& tmp) {
+          if (!cv::imwrite(tmp.string(), v.image))
+            throw std::runtime_error("cannot write " + (dir / v.image_file).string());
+        });
+  writeAtomically(dir / kDatabaseFile, [&](const std::filesystem::path& tmp) {
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
+    if (!fs.isOpened())
+      throw std::runtime_error("cannot write " + (dir / kDatabaseFile).string());
+    fs << "format" << kFormat << "objects"
+       << "[";
+    for (const ObjectEntry& e : entries_) {
+      fs << "{"
+         << "id" << e.id << "name" << e.name << "views"
+         << "[";
+      for (const ObjectView& v : e.views) {
+        cv::Mat desc8;
+        v.descriptors.convertTo(desc8, CV_8U);  // SIFT's values are 0..255 integers anyway
+        fs << "{"
+           << "face" << v.face << "image" << v.image_file << "width_px" << v.image_size.width
+           << "height_px" << v.image_size.height << "width_m" << v.width_m << "height_m"
+           << v.height_m << "centre_px" << v.centre_px << "outline_px" << pointsToMat(v.outline_px)
+           << "keypoints_px" << pointsToMat(v.keypoints_px) << "descriptors" << desc8 << "}";
+      }
+      fs << "]"
+         << "}";
+    }
+    fs << "]";
+    fs.release();
+  });
+  writeAtomically(dir / kIndexFile, [&](const std::filesystem::path& tmp) {
+    cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
+    if (!fs.isOpened())
+      throw std::runtime_error("cannot write " + (dir / kIndexFile).string());
+    fs << "format" << kFormat << "database" << kDatabaseFile << "objects"
+       << "[";
+    for (const ObjectEntry& e : entries_)
+      for (const ObjectView& v : e.views)
+        fs << "{"
+           << "id" << e.id << "name" << e.name << "face" << v.face << "image" << v.image_file
+           << "width_m" << v.width_m << "height_m" << v.height_m << "features"
+           << static_cast<int>(v.keypoints_px.size()) << "}";
+    fs << "]";
+    fs.release();
+  });
+}
+
+ObjectDatabase ObjectDatabase::load(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / kDatabaseFile;
+  const std::string where = file.string();
+  if (!std::filesystem::is_regular_file(file))
+    throw std::runtime_error(where + ": object database not found");
+  ObjectDatabase db;
+  try {
+    cv::FileStorage fs(where, cv::FileStorage::READ);
+    if (!fs.isOpened())
+      throw std::runtime_error("cannot be opened");
+    if (static_cast<int>(fs["format"]) != kFormat)
+      throw std::runtime_error("format is not " + std::to_string(kFormat));
+    const cv::FileNode objects = fs["objects"];
+    if (!objects.isSeq() || objects.size() == 0)
+      throw std::runtime_error("'objects' is missing or empty");
+    int n = 0;
+    for (const cv::FileNode& o : objects) {
+      const std::string at = "objects[" + std::to_string(n++) + "]";
+      if (!o["id"].isInt() || !o["name"].isString())
+        throw std::runtime_error(at + " needs an integer id and a name");
+      ObjectEntry& entry =
+          db.entryFor(static_cast<int>(o["id"]), static_cast<std::string>(o["name"]));
+      const cv::FileNode views = o["views"];
+      if (!views.isSeq() || views.size() == 0)
+        throw std::runtime_error(at + ".views is missing or empty");
+      for (const cv::FileNode& vn : views) {
+        ObjectView v;
+        v.face = static_cast<std::string>(vn["face"]);
+        v.image_file = static_cast<std::string>(vn["image"]);
+        v.image_size = {static_cast<int>(vn["width_px"]), static_cast<int>(vn["height_px"])};
+        v.width_m = static_cast<double>(vn["width_m"]);
+        v.height_m = static_cast<double>(vn["height_m"]);
+        vn["centre_px"] >> v.centre_px;
+        cv::Mat outline, keypoints, desc8;
+        vn["outline_px"] >> outline;
+        vn["keypoints_px"] >> keypoints;
+        vn["descriptors"] >> desc8;
+        v.outline_px = matToPoints(outline, at + ".outline_px");
+        v.keypoints_px = matToPoints(keypoints, at + ".keypoints_px");
+        if (v.image_size.width <= 0 || v.image_size.height <= 0)
+          throw std::runtime_error(at + " has no image size");
+        if (desc8.cols != 128 || desc8.rows != static_cast<int>(v.keypoints_px.size()) ||
+            desc8.rows < kMinFeatures)
+          throw std::runtime_error(at + ": descriptors must be N×128 with N = keypoints ≥ " +
+                                   std::to_string(kMinFeatures));
+        if (v.outline_px.size() < 3)
+          throw std::runtime_error(at + ".outline_px needs 3 points or more");
+        desc8.convertTo(v.descriptors, CV_32F);
+        entry.views.push_back(std::move(v));
+      }
+      buildIndex(entry);
+    }
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(where + ": corrupt object database (" + e.msg + ")");
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(where + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(where + ": " + e.what());
+  }
+  return db;
+}
+
+}  // namespace handover::vision

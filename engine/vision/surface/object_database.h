@@ -1,0 +1,99 @@
+#pragma once
+// The object database of the surface task (000 §3A, Fig. 6): per catalogue object, the SIFT
+// features of one or more images of it, each with its metric size (so that a homography can be
+// turned into metres) and the object's outline in that image.
+//
+// On disk (resources/object_db/): object_db.yml.gz (OpenCV FileStorage: everything the detector
+// needs) and index.yml (id, name, image file, size: for people). Saving writes temporary files
+// and renames them, so a crash never leaves a half-written database.
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/flann.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/robot/rgbd_frame.h"
+#include "engine/vision/surface/sift_features.h"
+
+namespace handover::vision {
+
+/// One image of an object: its features, metric size and outline, in that image's pixels.
+struct ObjectView {
+  std::string face;        ///< "top", "side", "photo" or "taught": which part of the object.
+  std::string image_file;  ///< Source image, relative to the database folder (may be empty).
+  cv::Size image_size;     ///< Pixels of the image the features were computed from.
+  double width_m = 0.0;    ///< Metric extent along image x; 0 when unknown (a mere photograph).
+  double height_m = 0.0;   ///< Along image y.
+  cv::Point2f centre_px;   ///< The point whose 3D position the detector reports.
+  std::vector<cv::Point2f> outline_px;  ///< Closed polygon of the object in the image.
+  std::vector<cv::Point2f> keypoints_px;
+  cv::Mat descriptors;  ///< CV_32F, one 128-float SIFT row per keypoint.
+  cv::Mat image;        ///< Kept for views taught at run time, so save() can write them.
+
+  bool hasMetricSize() const { return width_m > 0.0 && height_m > 0.0; }
+  /// Corners of the image rectangle (TL, TR, BR, BL): what the detector maps into the frame.
+  std::array<cv::Point2f, 4> imageCorners() const;
+};
+
+struct ObjectEntry {
+  int id = -1;
+  std::string name;
+  std::vector<ObjectView> views;
+
+  // The matcher of 000 §3A, built once: all views' descriptors in one FLANN kd-tree, so a frame's
+  // descriptors are matched in one search. Shared: an index is immutable once built.
+  cv::Mat all_descriptors;       ///< Rows of every view, stacked (the index points into it).
+  std::vector<int> row_view;     ///< View of each row of all_descriptors.
+  std::vector<int> row_feature;  ///< Keypoint of each row within its view.
+  std::shared_ptr<cv::flann::Index> index;
+};
+
+class ObjectDatabase {
+ public:
+  static constexpr const char* kDatabaseFile = "object_db.yml.gz";
+  static constexpr const char* kIndexFile = "index.yml";
+  static constexpr int kMaxFeaturesPerImage = 1000;  ///< Per scale.
+  /// Scales of each image its features are computed at (see addImage).
+  static constexpr double kDatabaseScales[] = {1.0, 0.6, 0.36};
+
+  /// Reads dir/object_db.yml.gz. Throws std::runtime_error naming the file and what is wrong
+  /// (missing, unreadable, a field absent or inconsistent).
+  static ObjectDatabase load(const std::filesystem::path& dir);
+  /// A one-image database from a photograph (features over the whole image). Without a metric
+  /// size the detector still finds and outlines it; its 3D position then comes from depth.
+  static ObjectDatabase fromImage(const cv::Mat& bgr, int id, std::string name,
+                                  double width_m = 0.0, double height_m = 0.0);
+
+  /// Adds an image of a known size: features of `bgr` inside `mask` (empty: all of it), outline
+  /// = the mask's outer contour (or the image rectangle). Throws std::invalid_argument when the
+  /// image is empty or has too few features to be recognised again.
+  void addImage(int id, const std::string& name, const std::string& face, const cv::Mat& bgr,
+                double width_m, double height_m, const cv::Mat& mask = {},
+                const std::string& image_file = {});
+  /// Teaches an object from a captured RGB-D view: the operator shows it, `mask` (CV_8UC1,
+  /// 255 = object) says where it is; its metric size comes from the median depth in the mask
+  /// (none when the frame has no depth there). Throws std::invalid_argument naming the problem.
+  void addFromView(int id, const std::string& name, const RgbdFrame& frame, const cv::Mat& mask);
+
+  /// Writes object_db.yml.gz and index.yml into `dir` (created if needed), each through a
+  /// temporary file and a rename. Taught views' images are written beside them. Throws
+  /// std::runtime_error on I/O failure.
+  void save(const std::filesystem::path& dir) const;
+
+  /// By id (all digits) or by name (case-insensitive); nullptr if absent.
+  const ObjectEntry* find(std::string_view id_or_name) const;
+  const std::vector<ObjectEntry>& entries() const { return entries_; }
+  bool empty() const { return entries_.empty(); }
+
+ private:
+  ObjectEntry& entryFor(int id, const std::string& name);
+  static void buildIndex(ObjectEntry& entry);
+
+  std::vector<ObjectEntry> entries_;
+};
+
+}  // namespace handover::vision

@@ -1,0 +1,418 @@
+#include "engine/vision/surface/surface_object_detector.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+#include <stdexcept>
+
+#include "engine/vision/frame_check.h"
+#include "engine/vision/surface/quad_checks.h"
+
+namespace handover::vision {
+namespace {
+
+constexpr int kKnn = 4;               // neighbours searched: the nearest and its rivals
+constexpr double kSameSpotPx = 12.0;  // database keypoints closer than this are one spot
+
+Eigen::Vector3d ray(const CameraIntrinsics& K, double u, double v) {
+  return {(u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0};
+}
+
+cv::Point2f apply(const cv::Matx33d& H, const cv::Point2f& p) {
+  const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1.0);
+  return {static_cast<float>(q[0] / q[2]), static_cast<float>(q[1] / q[2])};
+}
+
+/// The plane's axes in the camera frame from H = K [r1 r2 t] (up to scale, per axis since the
+/// database image's pixel size is not needed): r1 along the database image's x, r2 along y.
+void planeAxes(const cv::Matx33d& H, const CameraIntrinsics& K, Eigen::Vector3d& r1,
+               Eigen::Vector3d& r2) {
+  Eigen::Matrix3d Kinv;
+  Kinv << 1.0 / K.fx, 0, -K.cx / K.fx, 0, 1.0 / K.fy, -K.cy / K.fy, 0, 0, 1;
+  Eigen::Matrix3d h;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      h(r, c) = H(r, c);
+  const Eigen::Matrix3d m = Kinv * h;
+  const double sign = m(2, 2) >= 0.0 ? 1.0 : -1.0;  // the face is in front: t.z > 0
+  r1 = (sign * m.col(0)).normalized();
+  r2 = (sign * m.col(1)).normalized();
+}
+
+}  // namespace
+
+SurfaceObjectDetector::SurfaceObjectDetector(std::shared_ptr<const ObjectDatabase> database,
+                                             SurfaceParams params)
+    : database_(std::move(database)), params_(params), sift_(makeSift(params_.sift)) {
+  if (!database_)
+    throw std::invalid_argument("SurfaceObjectDetector needs an object database");
+}
+
+void SurfaceObjectDetector::setTarget(std::string_view id_or_name) {
+  const ObjectEntry* entry = database_->find(id_or_name);
+  if (entry == nullptr)
+    throw std::invalid_argument("object '" + std::string(id_or_name) +
+                                "' is not in the object database");
+  target_ = entry;
+  locked_ = false;
+  match_db_.resize(entry->views.size());
+  match_frame_.resize(entry->views.size());
+}
+
+void SurfaceObjectDetector::reset() {
+  locked_ = false;
+  has_prev_stamp_ = false;
+}
+
+void SurfaceObjectDetector::fail(VisionStatus status, std::string reason) {
+  result_.packet.status = status;
+  result_.reason = std::move(reason);
+  result_.has_position = false;
+  result_.packet.p_camera_target.setZero();
+  result_.p_camera_centre.setZero();
+  locked_ = false;
+}
+
+cv::Rect SurfaceObjectDetector::searchRegion() const {
+  const std::vector<cv::Point2f> quad(result_.corners_px.begin(), result_.corners_px.end());
+  cv::Rect box = cv::boundingRect(quad);
+  const int gx = std::max(40, static_cast<int>(box.width * params_.roi_margin));
+  const int gy = std::max(40, static_cast<int>(box.height * params_.roi_margin));
+  box -= cv::Point(gx, gy);
+  box += cv::Size(2 * gx, 2 * gy);
+  return box & cv::Rect(0, 0, gray_.cols, gray_.rows);
+}
+
+const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
+  result_.reason.clear();
+  result_.tracking = false;
+  result_.inliers = 0;
+  result_.stamp_s = frame.stamp_s;
+  result_.packet.time_dif_s = has_prev_stamp_ ? frame.stamp_s - prev_stamp_s_ : 0.0;
+  has_prev_stamp_ = true;
+  prev_stamp_s_ = frame.stamp_s;
+  if (target_ == nullptr) {
+    fail(VisionStatus::InvalidInput, "no target object set");
+    return result_;
+  }
+  result_.object_id = target_->id;
+  result_.object_name = target_->name;
+  const bool with_depth = !frame.depth_m.empty();
+  if (const std::string bad =
+          checkFrame(frame, with_depth ? FrameNeeds::RgbAndDepth : FrameNeeds::Rgb);
+      !bad.empty()) {
+    fail(VisionStatus::InvalidInput, bad);
+    return result_;
+  }
+  has_depth_ = with_depth && sanitizeDepth(frame.depth_m, depth_) > 0;
+  toDetectionGray(frame.bgr, gray_);
+
+  bool ok = false;
+  if (locked_) {
+    ok = track();
+    if (ok && ++frames_since_verify_ >= params_.verify_every_frames) {
+      // Re-anchor on SIFT near the object: KLT drifts slowly; keep the track if SIFT fails.
+      const cv::Matx33d tracked = H_;
+      const int tracked_view = view_;
+      frames_since_verify_ = 0;
+      if (searchSift(searchRegion())) {
+        reseed_ = true;
+        result_.tracking = false;
+      } else {
+        H_ = tracked;
+        view_ = tracked_view;
+      }
+    }
+    if (!ok)
+      ok = searchSift(searchRegion());
+  }
+  if (!ok)
+    ok = searchSift(cv::Rect(0, 0, gray_.cols, gray_.rows));
+  if (!ok) {
+    fail(VisionStatus::Lost, why_);
+    return result_;
+  }
+  if (!finish(frame)) {
+    fail(VisionStatus::Lost, why_);
+    return result_;
+  }
+  if (!result_.tracking || reseed_) {
+    cv::buildOpticalFlowPyramid(gray_, pyramid_cur_,
+                                cv::Size(params_.klt_window_px, params_.klt_window_px),
+                                params_.klt_levels);
+    seedTracks();
+  }
+  std::swap(pyramid_prev_, pyramid_cur_);
+  locked_ = true;
+  return result_;
+}
+
+bool SurfaceObjectDetector::searchSift(const cv::Rect& roi) {
+  if (roi.width < 16 || roi.height < 16) {
+    why_ = "the search region is empty";
+    return false;
+  }
+  sift_->detectAndCompute(gray_(roi), cv::noArray(), keypoints_, descriptors_);
+  if (descriptors_.rows < params_.min_matches) {
+    why_ = "only " + std::to_string(descriptors_.rows) + " SIFT features in the frame";
+    return false;
+  }
+  target_->index->knnSearch(descriptors_, knn_indices_, knn_dists_, kKnn,
+                            cv::flann::SearchParams(params_.flann_checks));
+  for (std::size_t v = 0; v < match_db_.size(); ++v) {
+    match_db_[v].clear();
+    match_frame_[v].clear();
+  }
+  const float ratio2 = static_cast<float>(params_.ratio_test * params_.ratio_test);
+  const cv::Point2f offset(static_cast<float>(roi.x), static_cast<float>(roi.y));
+  for (int i = 0; i < descriptors_.rows; ++i) {
+    const int row = knn_indices_.at<int>(i, 0);
+    if (row < 0 || row >= static_cast<int>(target_->row_view.size()))
+      continue;
+    const auto v = static_cast<std::size_t>(target_->row_view[static_cast<std::size_t>(row)]);
+    const auto f = static_cast<std::size_t>(target_->row_feature[static_cast<std::size_t>(row)]);
+    // Lowe's ratio test against the nearest neighbour elsewhere on the object: the database
+    // holds each spot at several scales, and those copies are not rivals. FLANN's L2
+    // distances are squared, hence the squared ratio.
+    const float d0 = knn_dists_.at<float>(i, 0);
+    float d1 = -1.0f;
+    for (int j = 1; j < kKnn && d1 < 0.0f; ++j) {
+      const int r = knn_indices_.at<int>(i, j);
+      if (r < 0 || r >= static_cast<int>(target_->row_view.size()))
+        continue;
+      const auto vj = static_cast<std::size_t>(target_->row_view[static_cast<std::size_t>(r)]);
+      const auto fj = static_cast<std::size_t>(target_->row_feature[static_cast<std::size_t>(r)]);
+      if (vj != v || cv::norm(target_->views[vj].keypoints_px[fj] -
+                              target_->views[v].keypoints_px[f]) > kSameSpotPx)
+        d1 = knn_dists_.at<float>(i, j);
+    }
+    if (d1 >= 0.0f && !(d0 < ratio2 * d1))
+      continue;
+    match_db_[v].push_back(target_->views[v].keypoints_px[f]);
+    match_frame_[v].push_back(keypoints_[static_cast<std::size_t>(i)].pt + offset);
+  }
+  int best_inliers = 0, best_view = -1, most_matches = 0;
+  cv::Matx33d best_H;
+  std::string best_why = "too few RANSAC inliers";
+  for (std::size_t v = 0; v < match_db_.size(); ++v) {
+    const int n = static_cast<int>(match_db_[v].size());
+    most_matches = std::max(most_matches, n);
+    if (n < params_.min_matches)
+      continue;
+    const cv::Mat H = cv::findHomography(match_db_[v], match_frame_[v], cv::RANSAC,
+                                         params_.ransac_px, inlier_mask_, 2000, 0.995);
+    if (H.empty())
+      continue;
+    const int inliers = cv::countNonZero(inlier_mask_);
+    if (inliers < params_.min_inliers || inliers <= best_inliers)
+      continue;
+    const cv::Matx33d Hx(H);
+    const std::string why =
+        checkQuad(mapCorners(Hx, target_->views[v].imageCorners()), gray_.size(), params_);
+    if (!why.empty()) {
+      best_why = why;
+      continue;
+    }
+    best_inliers = inliers;
+    best_view = static_cast<int>(v);
+    best_H = Hx;
+  }
+  if (best_view < 0) {
+    why_ = "'" + target_->name + "' not found: " + std::to_string(most_matches) +
+           " ratio-test matches (" + best_why + ")";
+    return false;
+  }
+  H_ = best_H;
+  view_ = best_view;
+  result_.inliers = best_inliers;
+  result_.tracking = false;
+  frames_since_verify_ = 0;
+  return true;
+}
+
+bool SurfaceObjectDetector::track() {
+  if (track_prev_.size() < static_cast<std::size_t>(params_.min_track_inliers) ||
+      pyramid_prev_.empty()) {
+    why_ = "too few tracked points";
+    return false;
+  }
+  const cv::Size win(params_.klt_window_px, params_.klt_window_px);
+  cv::buildOpticalFlowPyramid(gray_, pyramid_cur_, win, params_.klt_levels);
+  cv::calcOpticalFlowPyrLK(pyramid_prev_, pyramid_cur_, track_prev_, track_next_, track_status_,
+                           track_err_, win, params_.klt_levels);
+  ok_db_.clear();
+  ok_next_.clear();
+  const cv::Rect frame(0, 0, gray_.cols, gray_.rows);
+  for (std::size_t i = 0; i < track_next_.size(); ++i) {
+    if (track_status_[i] != 0 && frame.contains(track_next_[i])) {
+      ok_db_.push_back(track_db_[i]);
+      ok_next_.push_back(track_next_[i]);
+    }
+  }
+  if (ok_db_.size() < static_cast<std::size_t>(params_.min_track_inliers)) {
+    why_ = "tracking lost its points";
+    return false;
+  }
+  const cv::Mat H =
+      cv::findHomography(ok_db_, ok_next_, cv::RANSAC, params_.ransac_px, inlier_mask_, 500, 0.995);
+  if (H.empty()) {
+    why_ = "tracked points fit no homography";
+    return false;
+  }
+  const int inliers = cv::countNonZero(inlier_mask_);
+  const cv::Matx33d Hx(H);
+  if (inliers < params_.min_track_inliers ||
+      !checkQuad(mapCorners(Hx, target_->views[static_cast<std::size_t>(view_)].imageCorners()),
+                 gray_.size(), params_)
+           .empty()) {
+    why_ = "tracked homography implausible";
+    return false;
+  }
+  track_db_.clear();
+  track_prev_.clear();
+  for (std::size_t i = 0; i < ok_db_.size(); ++i) {
+    if (inlier_mask_.at<unsigned char>(static_cast<int>(i)) != 0) {
+      track_db_.push_back(ok_db_[i]);
+      track_prev_.push_back(ok_next_[i]);
+    }
+  }
+  reseed_ = inliers < params_.min_track_fraction * seeded_count_;
+  H_ = Hx;
+  result_.inliers = inliers;
+  result_.tracking = true;
+  return true;
+}
+
+void SurfaceObjectDetector::seedTracks() {
+  // Corners to track, inside the object (its mask eroded so points do not sit on its border
+  // and follow the background), mapped back into the database image by H⁻¹: exact for a plane.
+  const cv::Rect box = cv::boundingRect(result_.mask) & cv::Rect(0, 0, gray_.cols, gray_.rows);
+  track_db_.clear();
+  track_prev_.clear();
+  seeded_count_ = 0;
+  if (box.width < 8 || box.height < 8)
+    return;
+  cv::erode(result_.mask(box), seed_mask_,
+            cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
+  cv::goodFeaturesToTrack(gray_(box), seeds_, params_.track_points, 0.01, 4.0, seed_mask_);
+  const cv::Matx33d Hinv = H_.inv();
+  const cv::Point2f offset(static_cast<float>(box.x), static_cast<float>(box.y));
+  for (const cv::Point2f& s : seeds_) {
+    track_prev_.push_back(s + offset);
+    track_db_.push_back(apply(Hinv, s + offset));
+  }
+  seeded_count_ = static_cast<int>(track_prev_.size());
+  reseed_ = false;
+}
+
+bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
+  const ObjectView& view = target_->views[static_cast<std::size_t>(view_)];
+  const CameraIntrinsics& K = frame.intrinsics;
+  result_.face = view.face;
+  result_.corners_px = mapCorners(H_, view.imageCorners());
+  const bool rectangular = view.outline_px.size() == 4;
+  if (params_.refine_edges && rectangular)
+    refineQuadEdges(gray_, result_.corners_px, params_, edge_ws_);
+
+  // Mask: the outline (refined quad, or the taught outline through H).
+  result_.mask.create(gray_.rows, gray_.cols);
+  result_.mask.setTo(0);
+  poly_.clear();
+  if (rectangular) {
+    for (const cv::Point2f& c : result_.corners_px)
+      poly_.emplace_back(cvRound(c.x), cvRound(c.y));
+  } else {
+    for (const cv::Point2f& p : view.outline_px) {
+      const cv::Point2f q = apply(H_, p);
+      poly_.emplace_back(cvRound(q.x), cvRound(q.y));
+    }
+  }
+  cv::fillPoly(result_.mask, std::vector<std::vector<cv::Point>>{poly_}, cv::Scalar(255));
+
+  // θz: direction of the database image's x axis on the plane, about the optical axis.
+  Eigen::Vector3d r1, r2;
+  planeAxes(H_, K, r1, r2);
+  result_.theta_z_rad = std::atan2(r1.y(), r1.x());
+
+  const cv::Point2f c = apply(H_, view.centre_px);
+  result_.has_position = false;
+  result_.p_camera_centre.setZero();
+  result_.packet.p_camera_target.setZero();
+  result_.packet.status = VisionStatus::ObjectOnSurface;
+  if (!has_depth_) {
+    result_.reason = "no depth in the frame: 3D position unknown";
+    return true;
+  }
+  // The face's plane n·p = d: its normal from the homography, its offset the median over the
+  // face's depth pixels (robust to holes and to a hand over part of it).
+  const Eigen::Vector3d n = r1.cross(r2).normalized();
+  const cv::Rect box = cv::boundingRect(result_.mask);
+  plane_offsets_.clear();
+  for (int v = box.y; v < box.br().y; v += 2) {
+    const unsigned char* m = result_.mask.ptr<unsigned char>(v);
+    const float* z = depth_.ptr<float>(v);
+    for (int u = box.x; u < box.br().x; u += 2)
+      if (m[u] != 0 && z[u] > 0.0f)
+        plane_offsets_.push_back(n.dot(ray(K, u, v) * z[u]));
+  }
+  if (plane_offsets_.size() < 8) {
+    result_.reason = "no depth on the object: 3D position unknown";
+    return true;
+  }
+  const auto mid = plane_offsets_.begin() + static_cast<long>(plane_offsets_.size() / 2);
+  std::nth_element(plane_offsets_.begin(), mid, plane_offsets_.end());
+  const double d = *mid;
+  auto onPlane = [&](const cv::Point2f& px) {
+    const Eigen::Vector3d r = ray(K, px.x, px.y);
+    return Eigen::Vector3d(r * (d / n.dot(r)));
+  };
+  // The match must have the object's size at this depth (rejects false matches and a wrong
+  // face of a box that wears the same print on every side).
+  if (view.hasMetricSize()) {
+    std::array<Eigen::Vector3d, 4> P;
+    for (std::size_t i = 0; i < 4; ++i)
+      P[i] = onPlane(result_.corners_px[i]);
+    const double w = 0.5 * ((P[1] - P[0]).norm() + (P[2] - P[3]).norm());
+    const double h = 0.5 * ((P[3] - P[0]).norm() + (P[2] - P[1]).norm());
+    if (std::abs(w / view.width_m - 1.0) > params_.max_size_error ||
+        std::abs(h / view.height_m - 1.0) > params_.max_size_error) {
+      why_ = "'" + target_->name + "' match is " + std::to_string(w * 1000).substr(0, 5) + " x " +
+             std::to_string(h * 1000).substr(0, 5) + " mm at its depth, the object's " + view.face +
+             " is " + std::to_string(view.width_m * 1000).substr(0, 5) + " x " +
+             std::to_string(view.height_m * 1000).substr(0, 5) + " mm";
+      return false;
+    }
+  }
+  // Occluders (a hand above the object) are nearer than the plane: not part of the object.
+  for (int v = box.y; v < box.br().y; ++v) {
+    unsigned char* m = result_.mask.ptr<unsigned char>(v);
+    const float* z = depth_.ptr<float>(v);
+    for (int u = box.x; u < box.br().x; ++u) {
+      if (m[u] == 0 || z[u] <= 0.0f)
+        continue;
+      const Eigen::Vector3d r = ray(K, u, v);
+      if (z[u] < d / n.dot(r) - params_.occluder_margin_m)
+        m[u] = 0;
+    }
+  }
+  cv::morphologyEx(result_.mask(box), morph_tmp_, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  morph_tmp_.copyTo(result_.mask(box));
+  // With the plane known, θz from the (edge-refined) top and bottom sides laid onto it: less
+  // sensitive than the homography's perspective terms, which a few tracked points pin loosely.
+  if (rectangular) {
+    const Eigen::Vector3d x_axis =
+        (onPlane(result_.corners_px[1]) - onPlane(result_.corners_px[0])) +
+        (onPlane(result_.corners_px[2]) - onPlane(result_.corners_px[3]));
+    result_.theta_z_rad = std::atan2(x_axis.y(), x_axis.x());
+  }
+  result_.p_camera_centre = onPlane(c);
+  result_.packet.p_camera_target = result_.p_camera_centre;
+  result_.has_position = true;
+  return true;
+}
+
+}  // namespace handover::vision

@@ -1,0 +1,93 @@
+#pragma once
+// Finds a requested object lying on a flat surface in the eye-in-hand view (000 §3A, Fig. 6):
+// SIFT features matched against the object database (FLANN, Lowe's ratio test), a RANSAC
+// homography checked for sanity, the outline refined on straight edges (Canny + PPHT), and
+// the face's centre in 3D from depth. After a lock it tracks (KLT + homography refit) instead
+// of searching the whole frame again, and falls back to SIFT, first near the object, then
+// everywhere, when tracking degrades.
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+#include <string_view>
+#include <vector>
+
+#include "engine/robot/rgbd_frame.h"
+#include "engine/vision/surface/edge_refine.h"
+#include "engine/vision/surface/object_database.h"
+#include "engine/vision/surface/surface_detection.h"
+#include "engine/vision/surface/surface_params.h"
+
+namespace handover::vision {
+
+class SurfaceObjectDetector {
+ public:
+  explicit SurfaceObjectDetector(std::shared_ptr<const ObjectDatabase> database,
+                                 SurfaceParams params = {});
+
+  /// The object to look for, by id or name. Throws std::invalid_argument naming it when the
+  /// database does not have it. Resets tracking.
+  void setTarget(std::string_view id_or_name);
+  bool hasTarget() const { return target_ != nullptr; }
+  /// Processes one frame. Depth is optional: without it corners, mask, θz and the id are still
+  /// reported, the 3D position not (has_position = false, with a reason).
+  const SurfaceDetection& detect(const RgbdFrame& frame);
+  /// Forgets the lock and the previous frame's time (a new episode).
+  void reset();
+
+  const SurfaceDetection& last() const { return result_; }
+  const SurfaceParams& params() const { return params_; }
+
+ private:
+  bool searchSift(const cv::Rect& roi);
+  bool track();
+  void seedTracks();
+  bool finish(const RgbdFrame& frame);
+  void fail(VisionStatus status, std::string reason);
+  cv::Rect searchRegion() const;
+
+  std::shared_ptr<const ObjectDatabase> database_;
+  SurfaceParams params_;
+  const ObjectEntry* target_ = nullptr;
+  cv::Ptr<cv::SIFT> sift_;
+
+  // Per-frame state.
+  cv::Mat gray_;
+  cv::Mat1f depth_;
+  bool has_depth_ = false;
+  bool has_prev_stamp_ = false;
+  double prev_stamp_s_ = 0.0;
+  std::string why_;  ///< Why the last search or track failed.
+
+  // Lock: the homography database view → frame.
+  bool locked_ = false;
+  int view_ = -1;
+  cv::Matx33d H_ = cv::Matx33d::eye();
+  int frames_since_verify_ = 0;
+  bool reseed_ = false;
+
+  // SIFT search buffers.
+  std::vector<cv::KeyPoint> keypoints_;
+  cv::Mat descriptors_, knn_indices_, knn_dists_;
+  std::vector<std::vector<cv::Point2f>> match_db_, match_frame_;
+  cv::Mat inlier_mask_;
+
+  // KLT tracking buffers.
+  std::vector<cv::Mat> pyramid_prev_, pyramid_cur_;
+  std::vector<cv::Point2f> track_db_, track_prev_, track_next_, ok_db_, ok_next_;
+  std::vector<unsigned char> track_status_;
+  std::vector<float> track_err_;
+  std::vector<cv::Point2f> seeds_;
+  cv::Mat seed_mask_;
+  int seeded_count_ = 0;
+
+  // Outline and 3D.
+  EdgeRefineWorkspace edge_ws_;
+  std::vector<cv::Point> poly_;
+  std::vector<double> plane_offsets_;
+  cv::Mat morph_tmp_;
+
+  SurfaceDetection result_;
+};
+
+}  // namespace handover::vision

@@ -1,0 +1,44 @@
+#pragma once
+// Thresholds of the surface detector. Paper values where there is one; otherwise what the
+// simulator's views and OpenCV's box_in_scene.png need, measured in tests/vision/surface.
+
+#include "engine/vision/surface/sift_features.h"
+
+namespace handover::vision {
+
+struct SurfaceParams {
+  SiftParams sift;
+  double ratio_test = 0.75;  ///< Lowe's ratio (Lowe 2004 uses 0.8; 0.75 is stricter).
+  int flann_checks = 48;     ///< Leaves the kd-trees visit per query.
+  int min_matches = 6;       ///< Ratio-test survivors needed to try a homography.
+  /// RANSAC inliers to accept a lock: few, as a small face seen from 0.8 m has few; the quad's
+  /// shape and, with depth, its metric size guard against false locks.
+  int min_inliers = 7;
+  double ransac_px = 4.0;  ///< RANSAC reprojection threshold.
+  /// Sanity of the homography: side ratio of opposite edges of the mapped quad, and its area.
+  double max_opposite_side_ratio = 3.0;
+  double min_quad_area_px = 300.0;
+  /// When the view has a metric size and the frame has depth: the quad's metric size measured
+  /// at the face's depth must match the database's within this fraction.
+  double max_size_error = 0.3;
+
+  // Tracking after a lock: KLT on corners inside the object, homography refit each frame.
+  int track_points = 80;  ///< Good features to track seeded inside the object.
+  int klt_window_px = 21;
+  int klt_levels = 3;
+  int min_track_inliers = 12;       ///< Fewer: fall back to a SIFT search.
+  double min_track_fraction = 0.5;  ///< Of the seeded points still inliers; else reseed.
+  int verify_every_frames = 10;     ///< Re-anchor on SIFT in a region around the object (drift).
+  double roi_margin = 0.5;          ///< Search region = quad's bounding box grown by this fraction.
+
+  // Outline refinement (000 §3A: Canny, PPHT and morphology).
+  bool refine_edges = true;
+  double canny_low = 40.0, canny_high = 120.0;
+  double max_edge_shift_px = 4.0;  ///< An edge is moved at most this far onto a Hough line.
+  double max_edge_angle_rad = 0.07;
+
+  /// Mask: pixels nearer than the face's plane by more than this are occluders (a hand).
+  double occluder_margin_m = 0.015;
+};
+
+}  // namespace handover::vision

@@ -1,0 +1,53 @@
+%YAML:1.0
+---
+format: 1
+images:
+   -
+      id: 1
+      name: juice-box
+      face: top
+      file: "1-juice-box-top.png"
+      width_m: 4.0000000000000001e-02
+      height_m: 6.5000000000000002e-02
+   -
+      id: 4
+      name: book
+      face: top
+      file: "4-book-top.png"
+      width_m: 2.9999999999999999e-02
+      height_m: 1.4999999999999999e-01
+   -
+      id: 5
+      name: cereal-box
+      face: top
+      file: "5-cereal-box-top.png"
+      width_m: 1.2000000000000000e-01
+      height_m: 1.9000000000000000e-01
+   -
+      id: 15
+      name: shoe-box
+      face: top
+      file: "15-shoe-box-top.png"
+      width_m: 1.7999999999999999e-01
+      height_m: 2.9999999999999999e-01
+   -
+      id: 16
+      name: cracker-box
+      face: top
+      file: "16-cracker-box-top.png"
+      width_m: 5.9999999999999998e-02
+      height_m: 1.6000000000000000e-01
+   -
+      id: 17
+      name: spice-jar
+      face: side
+      file: "17-spice-jar-side.png"
+      width_m: 4.3301270189221933e-02
+      height_m: 1.0000000000000001e-01
+   -
+      id: 18
+      name: tea-tin
+      face: side
+      file: "18-tea-tin-side.png"
+      width_m: 6.4951905283832892e-02
+      height_m: 1.2000000000000000e-01

@@ -1,0 +1,169 @@
+// handover-object-images: renders the textured catalogue objects from the simulator, face by
+// face, as fronto-parallel photographs with a known metric size: the images the surface
+// detector's object database (000 §3A, Fig. 6) is computed from.
+//
+//   handover-object-images [--out DIR]      (default: <resources>/object_db/images)
+//
+// Writes <id>-<name>-<face>.png and images.yml (id, name, face, file, width_m, height_m).
+// Box top faces are rectified exactly (the four corners are known). An upright cylinder's top
+// cap is plain, so it gets its label instead: the front ±60° of the side, unrolled as a plane
+// (an approximation: the side is curved).
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/resources.h"
+#include "sim/scenario/object_catalog.h"
+#include "sim/scenario/scenario.h"
+#include "sim/world/sim_world.h"
+
+namespace {
+
+using handover::RgbdFrame;
+using namespace handover::sim;
+
+constexpr double kImagePxPerM = 2400.0;  // 0.42 mm per pixel: a 6.5 cm face is 156 px.
+constexpr double kFillFraction = 0.8;    // The face fills this much of the render's height.
+constexpr double kSideHalfAngle = std::numbers::pi / 3.0;  // ±60° of a cylinder's side.
+
+struct FaceImage {
+  std::string face;
+  cv::Mat bgr;
+  double width_m = 0.0, height_m = 0.0;
+};
+
+/// Optical camera at `eye` whose image x is `right` and image y is `down` (orthonormal).
+Eigen::Isometry3d cameraWithAxes(const Eigen::Vector3d& eye, const Eigen::Vector3d& right,
+                                 const Eigen::Vector3d& down) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = right.normalized();
+  T.linear().col(1) = down.normalized();
+  T.linear().col(2) = right.cross(down).normalized();
+  T.translation() = eye;
+  return T;
+}
+
+/// Warps the quadrilateral seen at `corners_world` (top-left, top-right, bottom-right,
+/// bottom-left) into a width_m × height_m rectangle at kImagePxPerM.
+cv::Mat rectify(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& corners_world,
+                double width_m, double height_m) {
+  std::vector<cv::Point2f> src, dst;
+  const int w = static_cast<int>(std::lround(width_m * kImagePxPerM));
+  const int h = static_cast<int>(std::lround(height_m * kImagePxPerM));
+  const cv::Point2f rect[4] = {{0, 0}, {float(w), 0}, {float(w), float(h)}, {0, float(h)}};
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p_camera = frame.T_world_camera.inverse() * corners_world[i];
+    const Eigen::Vector2d uv = frame.intrinsics.project(p_camera);
+    if (!frame.intrinsics.contains(uv))
+      throw std::runtime_error("a face corner is outside the render");
+    src.emplace_back(static_cast<float>(uv.x()), static_cast<float>(uv.y()));
+    dst.push_back(rect[i]);
+  }
+  cv::Mat out;
+  cv::warpPerspective(frame.bgr, out, cv::getPerspectiveTransform(src, dst), cv::Size(w, h),
+                      cv::INTER_AREA);
+  return out;
+}
+
+/// Box top face: image right = object −y, image down = object −x (the texture's own layout on
+/// that face, sim/render/unit_meshes.cpp), so the picture reads as the texture does.
+FaceImage boxTop(SimWorld& world, const ObjectSpec& spec) {
+  const Eigen::Isometry3d T = world.taskObject().T_world_object();
+  const Eigen::Vector3d half = spec.halfExtents();
+  const Eigen::Vector3d right = T.linear() * -Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d down = T.linear() * -Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d top = T * Eigen::Vector3d(0, 0, half.z());
+  const double distance =
+      525.0 * std::max(spec.size_m.x(), spec.size_m.y() * 0.75) / (kFillFraction * 480.0);
+  RgbdFrame frame;
+  world.renderFrom(cameraWithAxes(top + Eigen::Vector3d(0, 0, distance), right, down), frame);
+  const std::vector<Eigen::Vector3d> corners = {T * Eigen::Vector3d(half.x(), half.y(), half.z()),
+                                                T * Eigen::Vector3d(half.x(), -half.y(), half.z()),
+                                                T * Eigen::Vector3d(-half.x(), -half.y(), half.z()),
+                                                T * Eigen::Vector3d(-half.x(), half.y(), half.z())};
+  return {"top", rectify(frame, corners, spec.size_m.y(), spec.size_m.x()), spec.size_m.y(),
+          spec.size_m.x()};
+}
+
+/// Cylinder side as the robot sees it (from the object's −x), its front ±60° unrolled.
+FaceImage cylinderSide(SimWorld& world, const ObjectSpec& spec) {
+  const Eigen::Isometry3d T = world.taskObject().T_world_object();
+  const double r = spec.size_m.x() / 2, hz = spec.size_m.z() / 2;
+  const Eigen::Vector3d toward_robot = T.linear() * -Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d right = T.linear() * -Eigen::Vector3d::UnitY();  // seen from −x
+  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
+  const double distance = 525.0 * spec.size_m.z() / (kFillFraction * 480.0) + r;
+  RgbdFrame frame;
+  world.renderFrom(cameraWithAxes(T.translation() + distance * toward_robot, right, down), frame);
+  const double s = r * std::sin(kSideHalfAngle), c = r * std::cos(kSideHalfAngle);
+  const Eigen::Vector3d front = T.translation() + c * toward_robot;
+  const std::vector<Eigen::Vector3d> corners = {front - s * right + hz * Eigen::Vector3d::UnitZ(),
+                                                front + s * right + hz * Eigen::Vector3d::UnitZ(),
+                                                front + s * right - hz * Eigen::Vector3d::UnitZ(),
+                                                front - s * right - hz * Eigen::Vector3d::UnitZ()};
+  // The chord is 2s wide on the image; the label's arc length (what the texture spans) is
+  // longer, but the camera sees the chord, so the chord is the metric width.
+  return {"side", rectify(frame, corners, 2 * s, spec.size_m.z()), 2 * s, spec.size_m.z()};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::filesystem::path out = resourceDir() / "object_db" / "images";
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--out" && i + 1 < argc) {
+        out = argv[++i];
+      } else {
+        std::cerr << "usage: handover-object-images [--out DIR]\n";
+        return 2;
+      }
+    }
+    std::filesystem::create_directories(out);
+    const std::vector<ObjectSpec> catalog = loadObjectCatalog();
+    cv::FileStorage index((out / "images.yml").string(), cv::FileStorage::WRITE);
+    if (!index.isOpened())
+      throw std::runtime_error("cannot write " + (out / "images.yml").string());
+    index << "format" << 1 << "images"
+          << "[";
+    for (const ObjectSpec& spec : catalog) {
+      if (!spec.textured)
+        continue;
+      Scenario scenario = loadScenario("natural-receiver");  // to-human: the object stands
+      scenario.object = std::to_string(spec.id);             // on the table
+      scenario.lighting = "normal";
+      SimWorld world(scenario);
+      // Fold the arm away from the table (base turned half a turn), as the vision tests do:
+      // at home it stands between the camera and a cylinder's side.
+      handover::Vector6d q = ArmParams{}.home_q;
+      q[0] += std::numbers::pi;
+      world.arm().resetJointPositions(q);
+      world.stepFor(0.5);  // settle on the table
+      const FaceImage face =
+          spec.shape == ObjectShape::Box ? boxTop(world, spec) : cylinderSide(world, spec);
+      const std::string file = std::to_string(spec.id) + "-" + spec.name + "-" + face.face + ".png";
+      if (!cv::imwrite((out / file).string(), face.bgr))
+        throw std::runtime_error("cannot write " + (out / file).string());
+      index << "{"
+            << "id" << spec.id << "name" << spec.name << "face" << face.face << "file" << file
+            << "width_m" << face.width_m << "height_m" << face.height_m << "}";
+      std::cout << file << " " << face.bgr.cols << "x" << face.bgr.rows << " px, "
+                << face.width_m * 1000 << " x " << face.height_m * 1000 << " mm\n";
+    }
+    index << "]";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "handover-object-images: " << e.what() << "\n";
+    return 1;
+  }
+}
