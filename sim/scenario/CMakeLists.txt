@@ -16,6 +16,8 @@ target_sources(handover_sim PRIVATE
   motion.h
   object_catalog.cpp
   object_catalog.h
+  pointing_layer.cpp
+  pointing_layer.h
   posture_layers.cpp
   posture_layers.h
   scenario.cpp

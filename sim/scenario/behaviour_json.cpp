@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "sim/scenario/object_catalog.h"
 #include "sim/scenario/scenario.h"
 
 namespace handover::sim {
@@ -165,6 +166,24 @@ ReceiveParams parseReceive(Node& n, Arm arm, const HoldOutParams& hold) {
   return p;
 }
 
+PointParams parsePoint(Node& n, double duration_s) {
+  PointParams p;
+  p.object = n.string("object", "");
+  if (!p.object.empty() && findObject(loadObjectCatalog(), p.object) == nullptr)
+    n.failExpected("object", "an id or name from " + (resourceDir() / "objects.json").string());
+  // 002 Table 1 sweeps θ over 180–190°; beyond ±20° nobody would call it pointing at it.
+  p.inclination_deg = n.number("inclination_deg", Range::between(160.0, 200.0), p.inclination_deg);
+  // Nearer than 6 cm the finger would touch the object; beyond 30 cm the hand is out of reach.
+  p.distance_m = n.number("distance_m", Range::between(0.06, 0.30), p.distance_m);
+  p.slope_deg = n.number("slope_deg", Range::between(-30.0, 60.0), p.slope_deg);
+  p.aim_sd_deg = n.number("aim_sd_deg", Range::between(0.0, 10.0), p.aim_sd_deg);
+  p.at_s = startTime(n, "at_s", p.at_s, duration_s);
+  p.duration_s = n.number("duration_s", kPositive, p.duration_s);
+  p.speed_mps = n.number("speed_mps", Range::between(0.05, 1.5), p.speed_mps);
+  n.finish();
+  return p;
+}
+
 }  // namespace
 
 BehaviourParams parseBehaviour(Node& n, Task task, Arm arm, double duration_s) {
@@ -200,6 +219,11 @@ BehaviourParams parseBehaviour(Node& n, Task task, Arm arm, double duration_s) {
     if (task != Task::FromHuman)
       n.fail("drive", "only for task from-human (the giver drives)");
     b.drive = parseDrive(*d, arm, b.hold_out);
+  }
+  if (auto p = n.optionalObject("point")) {
+    if (task != Task::ToHuman)
+      n.fail("point", "only for task to-human (the human points at what it wants)");
+    b.point = parsePoint(*p, duration_s);
   }
   n.finish();
   return b;

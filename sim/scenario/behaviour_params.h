@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace handover::sim {
@@ -95,6 +96,26 @@ struct ReceiveParams {
   double take_back_m = 0.2;  ///< Once the robot lets go, brings the object this far in.
 };
 
+/// Points with the index finger at an object on the table to choose it (002 §2.2, Fig. 1: the
+/// human first points at what it wants, then holds out the open hand). The hand is held beside
+/// the object, thumb up, so that finger and object lie in one plane facing a camera that looks
+/// across the pointing line (002 §3.3: φ = 0, finger and object equidistant from the camera).
+struct PointParams {
+  std::string object;  ///< Catalogue id or name; empty = the scenario's object.
+  /// 002's finger inclination θ (Table 1): 180° = the finger on the line to the object; the
+  /// finger is tilted up by θ − 180° (185°, 190° deviate), the hand staying where it was.
+  double inclination_deg = 180.0;
+  /// Fingertip → object centre, in the plane (002's d of Table 1: 100 and 150 mm). 002 measures
+  /// d from the hand's centroid; ours lies ~10 cm behind the tip, where the object would be.
+  double distance_m = 0.10;
+  double slope_deg = 30.0;  ///< The line from the object rises this much toward the fingertip.
+  /// A person's own aiming error about the line, normal with this SD, drawn once per gesture.
+  double aim_sd_deg = 2.0;
+  double at_s = 0.0;         ///< Starts pointing.
+  double duration_s = 10.0;  ///< Points this long, then offers the open hand.
+  double speed_mps = 0.4;
+};
+
 struct BehaviourParams {
   HoldOutParams hold_out;
   std::optional<GiveParams> give;  ///< Exactly one of give / receive, by the task.
@@ -105,6 +126,7 @@ struct BehaviourParams {
   std::optional<HiddenParams> hidden;
   std::optional<LeanParams> lean;
   std::optional<DriveParams> drive;  ///< Only with give.
+  std::optional<PointParams> point;  ///< Only with receive (the human chooses what it gets).
 };
 
 }  // namespace handover::sim

@@ -1,6 +1,8 @@
 #include "sim/scenario/human_behaviour.h"
 
 #include "sim/scenario/hand_layers.h"
+#include "sim/scenario/object_catalog.h"
+#include "sim/scenario/pointing_layer.h"
 #include "sim/scenario/posture_layers.h"
 
 namespace handover::sim {
@@ -10,13 +12,26 @@ namespace {
 // Independent random streams per consumer, so adding a behaviour never reshuffles another's.
 constexpr std::uint64_t kWanderStream = 1;
 constexpr std::uint64_t kTremorStream = 2;
+constexpr std::uint64_t kPointStream = 3;
 
 constexpr double kHeadYawRate_radps = 1.5;  // an unhurried head turn
 
+/// Catalogue id of what the human points at: the point block's object, else the scenario's.
+int pointedObjectId(const Scenario& scenario) {
+  const std::string& name =
+      scenario.behaviour.point->object.empty() ? scenario.object : scenario.behaviour.point->object;
+  const ObjectSpec* spec = findObject(loadObjectCatalog(), name);
+  if (spec == nullptr)
+    throw ScenarioError(scenario.source_file, "behaviour.point.object",
+                        "no object '" + name + "' in the catalogue");
+  return spec->id;
+}
+
 /// Layer order matters: where the hand goes first (base, then modifiers), the hand's own
 /// doing last, so e.g. a giver who let go can withdraw from wherever the hand was.
-std::vector<std::unique_ptr<HumanLayer>> buildLayers(const BehaviourParams& b, Arm arm,
+std::vector<std::unique_ptr<HumanLayer>> buildLayers(const Scenario& scenario, Arm arm,
                                                      std::uint64_t seed) {
+  const BehaviourParams& b = scenario.behaviour;
   std::vector<std::unique_ptr<HumanLayer>> layers;
   layers.push_back(std::make_unique<HoldOutLayer>(b.hold_out));
   if (b.wander)
@@ -35,6 +50,11 @@ std::vector<std::unique_ptr<HumanLayer>> buildLayers(const BehaviourParams& b, A
     layers.push_back(std::make_unique<GiveLayer>(*b.give, arm));
   if (b.receive)
     layers.push_back(std::make_unique<ReceiveLayer>(*b.receive));
+  if (b.point) {
+    // Last: while it points, the hand is the gesture's (the open palm comes after).
+    layers.push_back(
+        std::make_unique<PointLayer>(*b.point, pointedObjectId(scenario), Rng(seed, kPointStream)));
+  }
   return layers;
 }
 
@@ -45,7 +65,7 @@ HumanBehaviour::HumanBehaviour(const Scenario& scenario, std::uint64_t seed)
       hold_palm_(scenario.behaviour.hold_out.palm_human),
       grip_threshold_n_(scenario.behaviour.give ? scenario.behaviour.give->grip_threshold_n
                                                 : GiveParams{}.grip_threshold_n),
-      layers_(buildLayers(scenario.behaviour, arm_, seed)),
+      layers_(buildLayers(scenario, arm_, seed)),
       palm_(hold_palm_),
       head_yaw_(0.0, kHeadYawRate_radps),
       closure_(scenario.behaviour.give ? 1.0 : 0.0, 1.0 / human::kFingerMotionTime_s),
@@ -54,6 +74,12 @@ HumanBehaviour::HumanBehaviour(const Scenario& scenario, std::uint64_t seed)
   current_.closure = closure_.value();
   current_.grip = scenario.behaviour.give.has_value();
   current_.R_human_palm = scenario.behaviour.give ? human::palmMedial(arm_) : human::palmUp();
+  if (const auto& point = scenario.behaviour.point; point && point->at_s <= 0.0) {
+    // Already pointing at t = 0, so the world shows the gesture (and looks for the object)
+    // from the first step.
+    current_.pointing = true;
+    current_.point_object_id = pointedObjectId(scenario);
+  }
 }
 
 HumanBehaviour::~HumanBehaviour() = default;

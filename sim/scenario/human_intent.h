@@ -3,6 +3,7 @@
 // (HumanIntent). Vectors are in the human frame; the palm frame is defined in human_geometry.h.
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string_view>
 
 namespace handover::sim {
@@ -14,6 +15,9 @@ struct HumanSenses {
   double robot_grip_force_n = 0.0;       ///< Gripper closing force on it.
   Eigen::Vector3d palm_position_human = Eigen::Vector3d::Zero();  ///< Where the palm really is.
   Eigen::Vector3d external_force_on_hand_human = Eigen::Vector3d::Zero();
+  /// Centre of the object the human means to point at (it looks at it); empty when that
+  /// object is not in the world or the human is not pointing.
+  std::optional<Eigen::Vector3d> pointed_object_human;
 };
 
 struct HumanIntent {
@@ -26,6 +30,9 @@ struct HumanIntent {
   double head_yaw_rad = 0.0;  ///< 0 looks at the robot; + turns to the human's left.
   bool fingers_across_grasp_area = false;  ///< Fingers across the object's robot-facing side.
   bool reach_clamped = false;              ///< The wanted target was out of reach and was clamped.
+  /// Index finger straight, the others curled, thumb tucked: pointing at `point_object_id`.
+  bool pointing = false;
+  int point_object_id = -1;  ///< Catalogue id of the object pointed at; −1 = none.
   std::string_view activity = "holding-out";  ///< Static label for logs and ground truth.
 };
 

@@ -6,6 +6,7 @@ target_sources(handover_sim PRIVATE
   scene_layout.cpp scene_layout.h
   scripted_robot.cpp scripted_robot.h
   sim_object.cpp sim_object.h
+  sim_skeleton.cpp sim_skeleton.h
   sim_world.cpp sim_world.h
   static_scene.cpp static_scene.h
 )

@@ -151,6 +151,8 @@ void HumanBody::placeHand(const HumanIntent& intent) {
       params_.T_world_human * poseOf(intent.palm_target_human, intent.R_human_palm);
   palm_->resetPose(T_world_palm_target_);
   closure_ = intent.closure;
+  pointing_ = intent.pointing;
+  point_object_id_ = intent.point_object_id;
   poseKinematicParts(intent);
 }
 
@@ -201,6 +203,8 @@ void HumanBody::applyIntent(const HumanIntent& intent, double dt_s,
                             std::span<SimObject* const> objects) {
   dt_s_ = dt_s;
   fingers_across_ = intent.fingers_across_grasp_area;
+  pointing_ = intent.pointing;
+  point_object_id_ = intent.point_object_id;
 
   // Fingers move at a human pace.
   const double max_step = dt_s / human::kFingerMotionTime_s;
@@ -300,7 +304,44 @@ HumanSenses HumanBody::senses(std::span<SimObject* const> objects,
   s.palm_position_human = T_human_world * palm_->T_world_body().translation();
   // Quasi-static: what the world pushes on the hand is what the arm pushes back with.
   s.external_force_on_hand_human = -(T_human_world.linear() * applied_force_world_);
+  if (pointing_) {
+    // The pointer looks at the object it wants: it knows where that is.
+    for (const SimObject* object : objects) {
+      if (object->spec().id == point_object_id_) {
+        s.pointed_object_human = T_human_world * object->T_world_object().translation();
+        break;
+      }
+    }
+  }
   return s;
+}
+
+HumanBody::Joints HumanBody::joints() const {
+  // Read back from the posed segments (segmentPose: centre between the ends, z along them), so
+  // the joints are where the drawn body is, whatever pose the intent asked for.
+  auto arm = [](const RigidBody& upper, const RigidBody& fore, const Eigen::Vector3d& hand) {
+    const Eigen::Isometry3d U = upper.T_world_body();
+    const Eigen::Isometry3d F = fore.T_world_body();
+    ArmJoints j;
+    j.shoulder = U.translation() - U.linear().col(2) * (human::kUpperArm_m / 2);
+    j.elbow = U.translation() + U.linear().col(2) * (human::kUpperArm_m / 2);
+    j.wrist = 2.0 * F.translation() - j.elbow;
+    j.hand = hand;
+    return j;
+  };
+  Joints j;
+  j.head = head_->T_world_body().translation();
+  j.neck = neck_->T_world_body().translation();
+  j.torso = torso_->T_world_body().translation();
+  const Eigen::Isometry3d& T = params_.T_world_human;
+  j.hip_left = T * Eigen::Vector3d(0, 0.09, kHipHeight);
+  j.hip_right = T * Eigen::Vector3d(0, -0.09, kHipHeight);
+  const ArmJoints active = arm(*upper_arm_, *forearm_, palm_->T_world_body().translation());
+  const ArmJoints rest =
+      arm(*rest_upper_arm_, *rest_forearm_, rest_hand_->T_world_body().translation());
+  j.left = arm_ == Arm::Left ? active : rest;
+  j.right = arm_ == Arm::Right ? active : rest;
+  return j;
 }
 
 Eigen::Isometry3d HumanBody::T_world_head() const {

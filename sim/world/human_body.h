@@ -68,8 +68,22 @@ class HumanBody {
   Eigen::Isometry3d T_world_torso() const { return torso_->T_world_body(); }
   const Eigen::Isometry3d& T_world_human() const { return params_.T_world_human; }
   double closure() const { return closure_; }
+  /// Pointing with the index finger (002): where its tip is, as drawn (world, m).
+  bool pointing() const { return pointing_; }
+  Eigen::Vector3d p_world_index_tip() const;
   /// Object currently held by the grip; nullptr when the hand is empty.
   const SimObject* held() const { return held_; }
+
+  /// Joint centres of the body as drawn, for a skeleton tracker's ground truth (world, m).
+  struct ArmJoints {
+    Eigen::Vector3d shoulder, elbow, wrist, hand;
+  };
+  struct Joints {
+    Eigen::Vector3d head, neck, torso, hip_left, hip_right;
+    ArmJoints left, right;
+  };
+  Joints joints() const;
+  Arm activeArm() const { return arm_; }
 
   /// Every body part as drawn; the face texture id is set by the world once the renderer exists.
   void appendDrawItems(std::vector<DrawItem>& items, int face_texture) const;
@@ -99,6 +113,8 @@ class HumanBody {
   double dt_s_ = 1e-3;
   double closure_ = 0.0;
   bool fingers_across_ = false;
+  bool pointing_ = false;
+  int point_object_id_ = -1;
 
   SimObject* held_ = nullptr;
   std::unique_ptr<btFixedConstraint> grip_;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/scenario/human_geometry.h"
+#include "sim/scenario/pointing_layer.h"
 #include "sim/world/human_body.h"
 #include "sim/world/sim_object.h"
 
@@ -92,20 +93,25 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
   face.label = SceneLabel::Face;
   items.push_back(face);
 
-  // Fingers: four across the palm's y, the thumb on the side human_geometry.h names.
+  // Fingers: four across the palm's y, the thumb on the side human_geometry.h names. Pointing
+  // (002 Fig. 3): the index finger (next to the thumb) stays straight, the others curl, and the
+  // thumb is tucked across the curled fingers so that the index tip is the hand's only tip.
   const Eigen::Isometry3d T_world_palm = palm_->T_world_body();
   const double curl_rad = closure_ * kMaxCurlRad;
+  const double thumb_side = arm_ == Arm::Right ? -1.0 : 1.0;
+  const int index_finger = arm_ == Arm::Right ? 0 : 3;
   for (int i = 0; i < 4; ++i) {
     const double y = (i - 1.5) * 0.021;
     const double length = i == 0 || i == 3 ? 0.85 : 1.0;  // little and index fingers are shorter
+    const double curl = pointing_ && i == index_finger ? 0.0 : curl_rad;
     appendFinger(items, T_world_palm, Eigen::Vector3d(0.045, y, 0.0), Eigen::Matrix3d::Identity(),
-                 curl_rad, length, hand);
+                 curl, length, hand);
   }
-  const double thumb_side = arm_ == Arm::Right ? -1.0 : 1.0;
   const Eigen::Matrix3d R_thumb =
-      Eigen::AngleAxisd(thumb_side * 0.9, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(pointing_ ? -thumb_side * 1.0 : thumb_side * 0.9, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
   appendFinger(items, T_world_palm, Eigen::Vector3d(-0.005, thumb_side * 0.045, 0.0), R_thumb,
-               curl_rad * 0.6, 0.9, hand);
+               pointing_ ? 0.5 : curl_rad * 0.6, 0.9, hand);
 
   // Fingers across the grasp area: the hand's fingers spread over the held object's
   // robot-facing side, right where the robot would put its own (SF_hand of 000 §3D).
@@ -124,6 +130,12 @@ void HumanBody::appendDrawItems(std::vector<DrawItem>& items, int face_texture) 
       items.back().label = SceneLabel::Hand;
     }
   }
+}
+
+Eigen::Vector3d HumanBody::p_world_index_tip() const {
+  // The straight index finger's tip (pointing_layer.h gives it in the palm frame); when not
+  // pointing the finger curls with the closure and this is where it would be if straight.
+  return palm_->T_world_body() * human::indexTipInPalm(arm_);
 }
 
 }  // namespace handover::sim

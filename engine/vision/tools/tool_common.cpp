@@ -13,8 +13,8 @@ QJsonObject packetJson(const DetectionBase& result) {
   packet["obj_y_m"] = p.p_camera_target.y();
   packet["obj_z_m"] = p.p_camera_target.z();
   packet["time_dif_s"] = p.time_dif_s;
-  packet["vision_status"] = QString::fromUtf8(statusName(p.status).data(),
-                                              static_cast<int>(statusName(p.status).size()));
+  packet["vision_status"] =
+      QString::fromUtf8(statusName(p.status).data(), static_cast<int>(statusName(p.status).size()));
   packet["vision_status_code"] = static_cast<int>(p.status);
   QJsonObject json;
   json["packet"] = packet;
@@ -46,17 +46,17 @@ void drawPoint(cv::Mat& overlay, const cv::Point2d& px, const cv::Scalar& bgr) {
 
 void drawStatus(cv::Mat& overlay, const DetectionBase& result) {
   std::string text(statusName(result.packet.status));
-  if (hasTarget(result.packet.status)) {
+  if (hasTarget(result.packet.status) && result.packet.p_camera_target.z() > 0.0) {
     char xyz[64];
     const Eigen::Vector3d& p = result.packet.p_camera_target;
     std::snprintf(xyz, sizeof xyz, "  (%.3f, %.3f, %.3f) m", p.x(), p.y(), p.z());
     text += xyz;
-  } else if (!result.reason.empty()) {
+  }
+  if (!result.reason.empty()) {
     text += ": " + result.reason;
   }
   cv::putText(overlay, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 3);
-  cv::putText(overlay, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255),
-              1);
+  cv::putText(overlay, text, {8, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1);
   // The camera centre and the zone-0 circle of 000 Eq. 6 are where the servo wants the point.
   const cv::Point centre(overlay.cols / 2, overlay.rows / 2);
   cv::drawMarker(overlay, centre, cv::Scalar(255, 255, 0), cv::MARKER_CROSS, 24, 1);
