@@ -39,6 +39,13 @@ std::string checkFrame(const RgbdFrame& frame, FrameNeeds needs) {
   return {};
 }
 
+std::string prepareFrame(const RgbdFrame& frame, FrameNeeds needs, cv::Mat1f& depth) {
+  std::string why = checkFrame(frame, needs);
+  if (why.empty() && needs != FrameNeeds::Rgb && sanitizeDepth(frame.depth_m, depth) == 0)
+    why = "depth has no valid reading";
+  return why;
+}
+
 int sanitizeDepth(const cv::Mat& depth_m, cv::Mat1f& out) {
   out.create(depth_m.rows, depth_m.cols);
   int valid = 0;

@@ -16,7 +16,8 @@ HandCorrection HandPositionCorrector::correct(
   r.p_world_estimate = p_world_hand_estimate;
   r.p_world_hand = p_world_hand_estimate;
   r.packet.status = VisionStatus::InvalidInput;
-  if (std::string why = checkFrame(frame, FrameNeeds::Depth); !why.empty()) {
+  r.packet.time_dif_s = clock_.tick(frame.stamp_s);
+  if (std::string why = prepareFrame(frame, FrameNeeds::Depth, depth_); !why.empty()) {
     r.reason = std::move(why);
     return r;
   }
@@ -28,12 +29,6 @@ HandCorrection HandPositionCorrector::correct(
     r.reason = "T_world_camera is not finite";
     return r;
   }
-  if (sanitizeDepth(frame.depth_m, depth_) == 0) {
-    r.reason = "depth has no valid reading";
-    return r;
-  }
-  r.packet.time_dif_s = previous_stamp_s_ ? frame.stamp_s - *previous_stamp_s_ : 0.0;
-  previous_stamp_s_ = frame.stamp_s;
   const Eigen::Isometry3d T_camera_world = frame.T_world_camera.inverse();
   r.packet.p_camera_target = T_camera_world * p_world_hand_estimate;
 

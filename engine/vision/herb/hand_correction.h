@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/herb/box_cloud.h"
 #include "engine/vision/vision_packet.h"
 
@@ -65,7 +66,7 @@ class HandPositionCorrector {
   cv::Mat1f depth_;
   std::vector<BoxPoint> points_;
   std::vector<std::pair<float, int>> distances_;  // to the reference, point index
-  std::optional<double> previous_stamp_s_;
+  FrameClock clock_;
 };
 
 }  // namespace handover::vision::herb

@@ -31,7 +31,8 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
   HeldObjectBox r;
   r.stamp_s = frame.stamp_s;
   r.packet.status = VisionStatus::InvalidInput;
-  if (std::string why = checkFrame(frame, FrameNeeds::RgbAndDepth); !why.empty()) {
+  r.packet.time_dif_s = clock_.tick(frame.stamp_s);
+  if (std::string why = prepareFrame(frame, FrameNeeds::RgbAndDepth, depth_); !why.empty()) {
     r.reason = std::move(why);
     return r;
   }
@@ -39,12 +40,6 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
     r.reason = "hand frame or camera pose is not finite";
     return r;
   }
-  if (sanitizeDepth(frame.depth_m, depth_) == 0) {
-    r.reason = "depth has no valid reading";
-    return r;
-  }
-  r.packet.time_dif_s = previous_stamp_s_ ? frame.stamp_s - *previous_stamp_s_ : 0.0;
-  previous_stamp_s_ = frame.stamp_s;
   r.packet.status = VisionStatus::Lost;
 
   // Steps 1–2: the cloud in the hand frame, cropped.

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/herb/box_cloud.h"
 #include "engine/vision/vision_packet.h"
 
@@ -94,7 +95,7 @@ class HeldObjectBoxExtractor {
   std::vector<int> cluster_size_;
   std::vector<int> kept_;                    // point indices of the final box
   std::array<std::vector<double>, 3> axis_;  // for the quantiles
-  std::optional<double> previous_stamp_s_;
+  FrameClock clock_;
 };
 
 }  // namespace handover::vision::herb

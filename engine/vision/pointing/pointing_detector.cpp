@@ -70,18 +70,11 @@ const PointingResult& PointingDetector::detect(const RgbdFrame& frame) {
   result_.reason.clear();
   result_.stamp_s = frame.stamp_s;
   result_.packet = VisionPacket{};
-  result_.packet.time_dif_s = has_last_ ? frame.stamp_s - last_stamp_s_ : 0.0;
-  last_stamp_s_ = frame.stamp_s;
-  has_last_ = true;
+  result_.packet.time_dif_s = clock_.tick(frame.stamp_s);
 
-  if (std::string why = checkFrame(frame, FrameNeeds::RgbAndDepth); !why.empty()) {
+  if (std::string why = prepareFrame(frame, FrameNeeds::RgbAndDepth, depth_); !why.empty()) {
     result_.packet.status = VisionStatus::InvalidInput;
-    result_.reason = why;
-    return result_;
-  }
-  if (sanitizeDepth(frame.depth_m, depth_) == 0) {
-    result_.packet.status = VisionStatus::InvalidInput;
-    result_.reason = "depth image has no valid reading";
+    result_.reason = std::move(why);
     return result_;
   }
   if (!findHand(frame)) {

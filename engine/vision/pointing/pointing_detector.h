@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/pointing/fingertip.h"
 #include "engine/vision/pointing/same_distance.h"
 #include "engine/vision/pointing/skin_mask.h"
@@ -104,8 +105,7 @@ class PointingDetector {
 
   PointingParams params_;
   PointingResult result_;
-  double last_stamp_s_ = 0.0;
-  bool has_last_ = false;
+  FrameClock clock_;
 
   // Workspace, reused frame to frame.
   cv::Mat1f depth_;

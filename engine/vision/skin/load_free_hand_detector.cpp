@@ -27,7 +27,7 @@ LoadFreeHandDetector::LoadFreeHandDetector(const LoadFreeHandParams& params) : p
 void LoadFreeHandDetector::reset() {
   if (face_)
     face_->reset();
-  last_stamp_s_ = -1.0;
+  clock_.reset();
   out_ = {};
 }
 
@@ -38,18 +38,12 @@ const HandDetection& LoadFreeHandDetector::detect(const RgbdFrame& frame) {
   out_.centre_px = {-1.0, -1.0};
   out_.roi = {};
   out_.face_detector_ran = false;
-  if (const std::string bad = checkFrame(frame, FrameNeeds::RgbAndDepth); !bad.empty()) {
+  out_.packet.time_dif_s = clock_.tick(frame.stamp_s);
+  if (std::string bad = prepareFrame(frame, FrameNeeds::RgbAndDepth, depth_); !bad.empty()) {
     out_.packet.status = VisionStatus::InvalidInput;
-    out_.reason = bad;
+    out_.reason = std::move(bad);
     return out_;
   }
-  if (sanitizeDepth(frame.depth_m, depth_) == 0) {
-    out_.packet.status = VisionStatus::InvalidInput;
-    out_.reason = "depth has no valid reading";
-    return out_;
-  }
-  out_.packet.time_dif_s = last_stamp_s_ < 0.0 ? 0.0 : frame.stamp_s - last_stamp_s_;
-  last_stamp_s_ = frame.stamp_s;
   out_.hand_mask.create(depth_.size());
   out_.hand_mask.setTo(0);
   // The nearest skin-coloured region first; when it is not a hand, the next one behind it.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/skin/face_skin_model.h"
 #include "engine/vision/skin/near_foreground.h"
 #include "engine/vision/skin/skin_params.h"
@@ -52,7 +53,7 @@ class LoadFreeHandDetector {
   std::unique_ptr<FaceSkinModel> face_;
   NearForeground foreground_;
   HandDetection out_;
-  double last_stamp_s_ = -1.0;
+  FrameClock clock_;
   cv::Mat1f depth_;
   cv::Mat1i labels_;
   cv::Mat stats_, centroids_;

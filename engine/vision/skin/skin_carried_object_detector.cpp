@@ -15,7 +15,7 @@ SkinCarriedObjectDetector::SkinCarriedObjectDetector(const SkinParams& params)
 
 void SkinCarriedObjectDetector::reset() {
   face_.reset();
-  last_stamp_s_ = -1.0;
+  clock_.reset();
   out_ = {};
 }
 
@@ -35,16 +35,11 @@ const CarriedObjectDetection& SkinCarriedObjectDetector::detect(const RgbdFrame&
   out_.face_detector_ran = false;
   out_.skin = face_.range();
   out_.mean_value = 0.0;
-  if (const std::string bad = checkFrame(frame, FrameNeeds::RgbAndDepth); !bad.empty()) {
+  out_.packet.time_dif_s = clock_.tick(frame.stamp_s);
+  if (const std::string bad = prepareFrame(frame, FrameNeeds::RgbAndDepth, depth_); !bad.empty()) {
     finishInvalid(bad);
     return out_;
   }
-  if (sanitizeDepth(frame.depth_m, depth_) == 0) {
-    finishInvalid("depth has no valid reading");
-    return out_;
-  }
-  out_.packet.time_dif_s = last_stamp_s_ < 0.0 ? 0.0 : frame.stamp_s - last_stamp_s_;
-  last_stamp_s_ = frame.stamp_s;
   out_.object_mask.create(depth_.size());
   out_.hand_mask.create(depth_.size());
   out_.object_mask.setTo(0);

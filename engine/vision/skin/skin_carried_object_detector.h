@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/grasp_area.h"
 #include "engine/vision/skin/face_skin_model.h"
 #include "engine/vision/skin/near_foreground.h"
@@ -47,7 +48,7 @@ class SkinCarriedObjectDetector {
   FaceSkinModel face_;
   NearForeground foreground_;
   CarriedObjectDetection out_;
-  double last_stamp_s_ = -1.0;
+  FrameClock clock_;
   cv::Mat1f depth_, object_depth_;
   cv::Mat1b object_core_;
   cv::Mat1b hand_raw_, non_skin_, hand_near_;

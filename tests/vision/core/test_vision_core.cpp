@@ -15,6 +15,7 @@ class TestVisionCore : public QObject {
  private slots:
   void badFramesAreNamed();
   void sanitizeTurnsHolesIntoZero();
+  void prepareFrameRefusesDepthWithoutReadings();
   void labelsShowTheHeldObjectInFrontOfTheHand();
   void graspAreaOfARectangleIsAnalytic();
   void graspAreaIsTheNarrowBandOfATee();
@@ -117,6 +118,26 @@ void TestVisionCore::sanitizeTurnsHolesIntoZero() {
   QCOMPARE(out(0, 2), 0.0f);
   QCOMPARE(out(1, 1), 0.8f);
   QCOMPARE(statusName(VisionStatus::Degraded), std::string_view("degraded"));
+}
+
+void TestVisionCore::prepareFrameRefusesDepthWithoutReadings() {
+  RgbdFrame f;
+  f.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(0));
+  f.depth_m = cv::Mat(480, 640, CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  cv::Mat1f depth;
+  QCOMPARE(QString::fromStdString(prepareFrame(f, FrameNeeds::RgbAndDepth, depth)),
+           QString("depth has no valid reading"));
+  QVERIFY(prepareFrame(f, FrameNeeds::Rgb, depth).empty());  // depth not needed: not looked at
+  f.depth_m.at<float>(10, 10) = 1.5f;
+  QVERIFY(prepareFrame(f, FrameNeeds::Depth, depth).empty());
+  QCOMPARE(depth(10, 10), 1.5f);
+  QCOMPARE(depth(0, 0), 0.0f);
+
+  FrameClock clock;
+  QCOMPARE(clock.tick(2.0), 0.0);
+  QCOMPARE(clock.tick(2.1), 2.1 - 2.0);
+  clock.reset();
+  QCOMPARE(clock.tick(5.0), 0.0);
 }
 
 void TestVisionCore::labelsShowTheHeldObjectInFrontOfTheHand() {
