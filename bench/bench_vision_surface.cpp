@@ -1,6 +1,7 @@
 // Surface detector (000 §3A) speed: median first lock (full-frame SIFT search) and median
 // per-frame time while tracking, on simulator frames of a camera descending slowly over the
-// object, one thread, 640×480. Targets: first lock ≤ 150 ms, tracking ≤ 15 ms per frame.
+// object, one thread, 640×480 (the first lock searches only what depth shows standing on the
+// table: candidate_regions.h). Targets: first lock ≤ 150 ms, tracking ≤ 15 ms per frame.
 //
 //   bench_vision_surface [object]      (default cereal-box)
 
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
   std::sort(track_ms.begin(), track_ms.end());
   std::printf("bench_vision_surface (%s, 640x480, 1 thread)\n", object.c_str());
   std::printf(
-      "  first lock (full-frame SIFT): median %.1f ms over %zu frames, found %d  "
+      "  first lock (SIFT in depth candidate regions): median %.1f ms over %zu frames, found %d  "
       "target 150 ms  ratio %.2f\n",
       lock, lock_ms.size(), lock_found, lock / 150.0);
   std::printf(

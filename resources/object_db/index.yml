@@ -10,7 +10,23 @@ objects:
       image: "images/1-juice-box-top.png"
       width_m: 4.0000000000000001e-02
       height_m: 6.5000000000000002e-02
-      features: 288
+      features: 279
+   -
+      id: 1
+      name: juice-box
+      face: end
+      image: "images/1-juice-box-end.png"
+      width_m: 4.0000000000000001e-02
+      height_m: 1.3000000000000000e-01
+      features: 334
+   -
+      id: 1
+      name: juice-box
+      face: side
+      image: "images/1-juice-box-side.png"
+      width_m: 6.5000000000000002e-02
+      height_m: 1.3000000000000000e-01
+      features: 419
    -
       id: 4
       name: book
@@ -20,6 +36,22 @@ objects:
       height_m: 1.4999999999999999e-01
       features: 175
    -
+      id: 4
+      name: book
+      face: end
+      image: "images/4-book-end.png"
+      width_m: 2.9999999999999999e-02
+      height_m: 2.0999999999999999e-01
+      features: 134
+   -
+      id: 4
+      name: book
+      face: side
+      image: "images/4-book-side.png"
+      width_m: 1.4999999999999999e-01
+      height_m: 2.0999999999999999e-01
+      features: 860
+   -
       id: 5
       name: cereal-box
       face: top
@@ -27,6 +59,22 @@ objects:
       width_m: 1.2000000000000000e-01
       height_m: 1.9000000000000000e-01
       features: 838
+   -
+      id: 5
+      name: cereal-box
+      face: end
+      image: "images/5-cereal-box-end.png"
+      width_m: 1.2000000000000000e-01
+      height_m: 2.7000000000000002e-01
+      features: 574
+   -
+      id: 5
+      name: cereal-box
+      face: side
+      image: "images/5-cereal-box-side.png"
+      width_m: 1.9000000000000000e-01
+      height_m: 2.7000000000000002e-01
+      features: 431
    -
       id: 15
       name: shoe-box
@@ -36,6 +84,22 @@ objects:
       height_m: 2.9999999999999999e-01
       features: 900
    -
+      id: 15
+      name: shoe-box
+      face: end
+      image: "images/15-shoe-box-end.png"
+      width_m: 1.7999999999999999e-01
+      height_m: 1.1000000000000000e-01
+      features: 680
+   -
+      id: 15
+      name: shoe-box
+      face: side
+      image: "images/15-shoe-box-side.png"
+      width_m: 2.9999999999999999e-01
+      height_m: 1.1000000000000000e-01
+      features: 407
+   -
       id: 16
       name: cracker-box
       face: top
@@ -43,6 +107,22 @@ objects:
       width_m: 5.9999999999999998e-02
       height_m: 1.6000000000000000e-01
       features: 588
+   -
+      id: 16
+      name: cracker-box
+      face: end
+      image: "images/16-cracker-box-end.png"
+      width_m: 5.9999999999999998e-02
+      height_m: 2.0999999999999999e-01
+      features: 506
+   -
+      id: 16
+      name: cracker-box
+      face: side
+      image: "images/16-cracker-box-side.png"
+      width_m: 1.6000000000000000e-01
+      height_m: 2.0999999999999999e-01
+      features: 882
    -
       id: 17
       name: spice-jar

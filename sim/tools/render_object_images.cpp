@@ -4,10 +4,12 @@
 //
 //   handover-object-images [--out DIR]      (default: <resources>/object_db/images)
 //
-// Writes <id>-<name>-<face>.png and images.yml (id, name, face, file, width_m, height_m).
-// Box top faces are rectified exactly (the four corners are known). An upright cylinder's top
-// cap is plain, so it gets its label instead: the front ±60° of the side, unrolled as a plane
-// (an approximation: the side is curved).
+// Writes <id>-<name>-<face>.png and images.yml (id, name, face, file, width_m, height_m,
+// radius_m). A box gives three images, its top, end (object −x, the face turned toward the
+// robot) and side (−y), each rectified exactly (the four corners are known); the opposite faces
+// wear the same print. An upright cylinder's caps are plain, so it gets its label instead: the
+// front ±60° of the side, unrolled as a plane (an approximation: the side is curved; radius_m
+// tells the detector so).
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -74,24 +76,26 @@ cv::Mat rectify(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& corn
   return out;
 }
 
-/// Box top face: image right = object −y, image down = object −x (the texture's own layout on
-/// that face, sim/render/unit_meshes.cpp), so the picture reads as the texture does.
-FaceImage boxTop(SimWorld& world, const ObjectSpec& spec) {
+/// One face of a box, seen square-on from outside: `normal` and `up` in the object's frame; image
+/// right = up × normal and image down = −up (the texture's own layout on every face,
+/// sim/render/unit_meshes.cpp), so the picture reads as the texture does. Every face carries the
+/// whole texture, stretched to its size: the same print at a different aspect per face pair.
+FaceImage boxFace(SimWorld& world, const ObjectSpec& spec, const std::string& name,
+                  const Eigen::Vector3d& normal, const Eigen::Vector3d& up) {
   const Eigen::Isometry3d T = world.taskObject().T_world_object();
   const Eigen::Vector3d half = spec.halfExtents();
-  const Eigen::Vector3d right = T.linear() * -Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d down = T.linear() * -Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d top = T * Eigen::Vector3d(0, 0, half.z());
-  const double distance =
-      525.0 * std::max(spec.size_m.x(), spec.size_m.y() * 0.75) / (kFillFraction * 480.0);
+  const Eigen::Vector3d right_o = up.cross(normal);
+  const double w = 2.0 * std::abs(right_o.dot(half)), h = 2.0 * std::abs(up.dot(half));
+  const Eigen::Vector3d centre_o = normal.cwiseProduct(half);
+  const Eigen::Vector3d right = T.linear() * right_o, down = T.linear() * -up;
+  const double distance = 525.0 * std::max(h, w * 0.75) / (kFillFraction * 480.0);
   RgbdFrame frame;
-  world.renderFrom(cameraWithAxes(top + Eigen::Vector3d(0, 0, distance), right, down), frame);
-  const std::vector<Eigen::Vector3d> corners = {T * Eigen::Vector3d(half.x(), half.y(), half.z()),
-                                                T * Eigen::Vector3d(half.x(), -half.y(), half.z()),
-                                                T * Eigen::Vector3d(-half.x(), -half.y(), half.z()),
-                                                T * Eigen::Vector3d(-half.x(), half.y(), half.z())};
-  return {"top", rectify(frame, corners, spec.size_m.y(), spec.size_m.x()), spec.size_m.y(),
-          spec.size_m.x()};
+  world.renderFrom(cameraWithAxes(T * centre_o + distance * (T.linear() * normal), right, down),
+                   frame);
+  const Eigen::Vector3d r = 0.5 * w * right_o, u = 0.5 * h * up;
+  const std::vector<Eigen::Vector3d> corners = {T * (centre_o - r + u), T * (centre_o + r + u),
+                                                T * (centre_o + r - u), T * (centre_o - r - u)};
+  return {name, rectify(frame, corners, w, h), w, h};
 }
 
 /// Cylinder side as the robot sees it (from the object's −x), its front ±60° unrolled.
@@ -149,16 +153,34 @@ int main(int argc, char** argv) {
       q[0] += std::numbers::pi;
       world.arm().resetJointPositions(q);
       world.stepFor(0.5);  // settle on the table
-      const FaceImage face =
-          spec.shape == ObjectShape::Box ? boxTop(world, spec) : cylinderSide(world, spec);
-      const std::string file = std::to_string(spec.id) + "-" + spec.name + "-" + face.face + ".png";
-      if (!cv::imwrite((out / file).string(), face.bgr))
-        throw std::runtime_error("cannot write " + (out / file).string());
-      index << "{"
-            << "id" << spec.id << "name" << spec.name << "face" << face.face << "file" << file
-            << "width_m" << face.width_m << "height_m" << face.height_m << "}";
-      std::cout << file << " " << face.bgr.cols << "x" << face.bgr.rows << " px, "
-                << face.width_m * 1000 << " x " << face.height_m * 1000 << " mm\n";
+      // A box's three face pairs (opposite faces wear the same print): the top, the end facing
+      // the robot (object −x: standingOnTable turns objects to face the base) and the side
+      // (−y). An upright cylinder's caps are plain: only its label.
+      std::vector<FaceImage> faces;
+      double radius_m = 0.0;
+      if (spec.shape == ObjectShape::Box) {
+        faces.push_back(
+            boxFace(world, spec, "top", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()));
+        faces.push_back(
+            boxFace(world, spec, "end", -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()));
+        faces.push_back(
+            boxFace(world, spec, "side", -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()));
+      } else {
+        faces.push_back(cylinderSide(world, spec));
+        radius_m = spec.size_m.x() / 2;
+      }
+      for (const FaceImage& face : faces) {
+        const std::string file =
+            std::to_string(spec.id) + "-" + spec.name + "-" + face.face + ".png";
+        if (!cv::imwrite((out / file).string(), face.bgr))
+          throw std::runtime_error("cannot write " + (out / file).string());
+        index << "{"
+              << "id" << spec.id << "name" << spec.name << "face" << face.face << "file" << file
+              << "width_m" << face.width_m << "height_m" << face.height_m << "radius_m" << radius_m
+              << "}";
+        std::cout << file << " " << face.bgr.cols << "x" << face.bgr.rows << " px, "
+                  << face.width_m * 1000 << " x " << face.height_m * 1000 << " mm\n";
+      }
     }
     index << "]";
     return 0;

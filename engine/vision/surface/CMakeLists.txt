@@ -1,6 +1,7 @@
 # Surface task of 000 §3A (Fig. 6): a known, textured object lying on a table, found by its
 # SIFT features in the object database and tracked while the arm approaches.
 add_library(handover_vision_surface STATIC
+  candidate_regions.cpp candidate_regions.h
   edge_refine.cpp edge_refine.h
   object_database.cpp object_database.h
   quad_checks.cpp quad_checks.h

@@ -124,7 +124,7 @@ void ObjectDatabase::buildIndex(ObjectEntry& entry) {
 
 void ObjectDatabase::addImage(int id, const std::string& name, const std::string& face,
                               const cv::Mat& bgr, double width_m, double height_m,
-                              const cv::Mat& mask, const std::string& image_file) {
+                              const cv::Mat& mask, const std::string& image_file, double radius_m) {
   if (bgr.empty())
     throw std::invalid_argument("image of '" + name + "' is empty");
   if (!mask.empty() && (mask.size() != bgr.size() || mask.type() != CV_8UC1))
@@ -135,6 +135,7 @@ void ObjectDatabase::addImage(int id, const std::string& name, const std::string
   view.image_size = bgr.size();
   view.width_m = width_m;
   view.height_m = height_m;
+  view.radius_m = radius_m;
   cv::Mat gray;
   toDetectionGray(bgr, gray);
   // Features at several scales of the image: an object seen from 0.4–0.8 m is often a third
@@ -261,8 +262,9 @@ void ObjectDatabase::save(const std::filesystem::path& dir) const {
         fs << "{"
            << "face" << v.face << "image" << v.image_file << "width_px" << v.image_size.width
            << "height_px" << v.image_size.height << "width_m" << v.width_m << "height_m"
-           << v.height_m << "centre_px" << v.centre_px << "outline_px" << pointsToMat(v.outline_px)
-           << "keypoints_px" << pointsToMat(v.keypoints_px) << "descriptors" << desc8 << "}";
+           << v.height_m << "radius_m" << v.radius_m << "centre_px" << v.centre_px << "outline_px"
+           << pointsToMat(v.outline_px) << "keypoints_px" << pointsToMat(v.keypoints_px)
+           << "descriptors" << desc8 << "}";
       }
       fs << "]"
          << "}";
@@ -319,6 +321,7 @@ ObjectDatabase ObjectDatabase::load(const std::filesystem::path& dir) {
         v.image_size = {static_cast<int>(vn["width_px"]), static_cast<int>(vn["height_px"])};
         v.width_m = static_cast<double>(vn["width_m"]);
         v.height_m = static_cast<double>(vn["height_m"]);
+        v.radius_m = vn["radius_m"].empty() ? 0.0 : static_cast<double>(vn["radius_m"]);
         vn["centre_px"] >> v.centre_px;
         cv::Mat outline, keypoints, desc8;
         vn["outline_px"] >> outline;

@@ -28,7 +28,10 @@ struct ObjectView {
   cv::Size image_size;     ///< Pixels of the image the features were computed from.
   double width_m = 0.0;    ///< Metric extent along image x; 0 when unknown (a mere photograph).
   double height_m = 0.0;   ///< Along image y.
-  cv::Point2f centre_px;   ///< The point whose 3D position the detector reports.
+  /// > 0: the image is an upright cylinder's label (its front chord, unrolled as a plane) of
+  /// this radius; the detector then reports the cylinder's axis, not the label's surface.
+  double radius_m = 0.0;
+  cv::Point2f centre_px;                ///< The point whose 3D position the detector reports.
   std::vector<cv::Point2f> outline_px;  ///< Closed polygon of the object in the image.
   std::vector<cv::Point2f> keypoints_px;
   cv::Mat descriptors;  ///< CV_32F, one 128-float SIFT row per keypoint.
@@ -73,7 +76,7 @@ class ObjectDatabase {
   /// image is empty or has too few features to be recognised again.
   void addImage(int id, const std::string& name, const std::string& face, const cv::Mat& bgr,
                 double width_m, double height_m, const cv::Mat& mask = {},
-                const std::string& image_file = {});
+                const std::string& image_file = {}, double radius_m = 0.0);
   /// Teaches an object from a captured RGB-D view: the operator shows it, `mask` (CV_8UC1,
   /// 255 = object) says where it is; its metric size comes from the median depth in the mask
   /// (none when the frame has no depth there). Throws std::invalid_argument naming the problem.

@@ -19,14 +19,21 @@ struct SurfaceDetection : DetectionBase {
   /// refined along straight edges (Canny + PPHT) where the frame shows them.
   std::array<cv::Point2f, 4> corners_px{};
   cv::Mat1b mask;  ///< 255 on the visible object (its outline, minus nearer occluders).
-  /// Centre of the matched face (for a top view: of the top face) from depth, camera frame, m.
+  /// Centre of the matched face (for a top view: of the top face) from depth, camera frame, m
+  /// (a cylinder: its axis, see on_axis).
   /// Equal to packet.p_camera_target; valid only when has_position.
   Eigen::Vector3d p_camera_centre = Eigen::Vector3d::Zero();
   bool has_position = false;  ///< False when the frame has no depth on the object (see reason).
-  /// Yaw about the optical axis of the database image's x axis, as atan2(y, x) of its direction
-  /// in the camera frame, in (−π, π]. With depth: from the outline's x-sides laid onto the
-  /// face's plane; without: from the homography alone.
+  /// Yaw of the database image's x axis about the world's vertical (frame.T_world_camera's z),
+  /// atan2(y, x) of its direction in the world, in (−π, π]. A vertical face's x axis is
+  /// horizontal: from the face's normal (depth); a top face's: from its outline's x-sides laid
+  /// onto the face's plane; without depth: from the homography alone. With T_world_camera = I
+  /// (a photograph) this is the yaw about the optical axis. Boxes wear the same print on
+  /// opposite faces, so a box's θz is meaningful modulo π.
   double theta_z_rad = 0.0;
+  /// For a cylinder's label (database view with radius_m > 0): p_camera_centre is on the axis,
+  /// at the label's mid-height, not on the label's surface.
+  bool on_axis = false;
   bool tracking = false;  ///< True when this frame was tracked (KLT), false after a SIFT search.
   int inliers = 0;        ///< RANSAC inliers of the homography (matches or tracked points).
 };

@@ -1,8 +1,10 @@
 #include "engine/vision/surface/surface_object_detector.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -16,6 +18,26 @@ namespace {
 
 constexpr int kKnn = 4;               // neighbours searched: the nearest and its rivals
 constexpr double kSameSpotPx = 12.0;  // database keypoints closer than this are one spot
+
+/// The rendered faces of one box share a print; photos, taught views and labels do not.
+bool isBoxFace(const ObjectView& v) {
+  return v.radius_m == 0.0 && v.hasMetricSize() &&
+         (v.face == "top" || v.face == "end" || v.face == "side");
+}
+
+/// Two database keypoints are one spot of the print: the same place in one view (another scale
+/// of it), or, on two faces of a box (each wears the whole print, stretched), the same place
+/// relative to the face's size.
+bool sameSpot(const ObjectView& a, std::size_t fa, const ObjectView& b, std::size_t fb) {
+  const cv::Point2f pa = a.keypoints_px[fa], pb = b.keypoints_px[fb];
+  if (&a == &b)
+    return cv::norm(pa - pb) <= kSameSpotPx;
+  if (!isBoxFace(a) || !isBoxFace(b))
+    return false;
+  const double dx = pa.x / a.image_size.width - pb.x / b.image_size.width;
+  const double dy = pa.y / a.image_size.height - pb.y / b.image_size.height;
+  return std::hypot(dx, dy) < 0.03;
+}
 
 Eigen::Vector3d ray(const CameraIntrinsics& K, double u, double v) {
   return {(u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0};
@@ -46,7 +68,10 @@ void planeAxes(const cv::Matx33d& H, const CameraIntrinsics& K, Eigen::Vector3d&
 
 SurfaceObjectDetector::SurfaceObjectDetector(std::shared_ptr<const ObjectDatabase> database,
                                              SurfaceParams params)
-    : database_(std::move(database)), params_(params), sift_(makeSift(params_.sift)) {
+    : database_(std::move(database)),
+      params_(params),
+      sift_(makeSift(params_.sift, params_.max_frame_features)),
+      clahe_(cv::createCLAHE(params_.clahe_clip > 0.0 ? params_.clahe_clip : 1.0)) {
   if (!database_)
     throw std::invalid_argument("SurfaceObjectDetector needs an object database");
 }
@@ -58,6 +83,10 @@ void SurfaceObjectDetector::setTarget(std::string_view id_or_name) {
                                 "' is not in the object database");
   target_ = entry;
   locked_ = false;
+  first_box_face_ = -1;
+  for (std::size_t v = 0; v < entry->views.size() && first_box_face_ < 0; ++v)
+    if (isBoxFace(entry->views[v]))
+      first_box_face_ = static_cast<int>(v);
   match_db_.resize(entry->views.size());
   match_frame_.resize(entry->views.size());
 }
@@ -108,34 +137,43 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
     return result_;
   }
   has_depth_ = with_depth && sanitizeDepth(frame.depth_m, depth_) > 0;
+  R_world_camera_ = frame.T_world_camera.linear();
   toDetectionGray(frame.bgr, gray_);
 
   bool ok = false;
   if (locked_) {
-    ok = track();
+    ok = track() && finish(frame);
     if (ok && ++frames_since_verify_ >= params_.verify_every_frames) {
       // Re-anchor on SIFT near the object: KLT drifts slowly; keep the track if SIFT fails.
       const cv::Matx33d tracked = H_;
       const int tracked_view = view_;
+      const int tracked_inliers = result_.inliers;
       frames_since_verify_ = 0;
-      if (searchSift(searchRegion())) {
+      rois_.assign(1, searchRegion());
+      if (search(frame, rois_)) {
         reseed_ = true;
-        result_.tracking = false;
       } else {
         H_ = tracked;
         view_ = tracked_view;
+        ok = finish(frame);
+        result_.tracking = true;
+        result_.inliers = tracked_inliers;
       }
     }
-    if (!ok)
-      ok = searchSift(searchRegion());
+    if (!ok) {
+      rois_.assign(1, searchRegion());
+      ok = search(frame, rois_);
+    }
   }
-  if (!ok)
-    ok = searchSift(cv::Rect(0, 0, gray_.cols, gray_.rows));
+  if (!ok && has_depth_ && params_.use_candidate_regions &&
+      findCandidateRegions(depth_, frame.intrinsics, params_.candidates, candidate_ws_, rois_) &&
+      !rois_.empty())
+    ok = search(frame, rois_);
   if (!ok) {
-    fail(VisionStatus::Lost, why_);
-    return result_;
+    rois_.assign(1, cv::Rect(0, 0, gray_.cols, gray_.rows));
+    ok = search(frame, rois_);
   }
-  if (!finish(frame)) {
+  if (!ok) {
     fail(VisionStatus::Lost, why_);
     return result_;
   }
@@ -150,33 +188,56 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
   return result_;
 }
 
-bool SurfaceObjectDetector::searchSift(const cv::Rect& roi) {
-  if (roi.width < 16 || roi.height < 16) {
-    why_ = "the search region is empty";
+bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv::Rect>& rois) {
+  // SIFT per region, keypoints in frame pixels, descriptors stacked.
+  keypoints_.clear();
+  int rows = 0;
+  for (const cv::Rect& roi : rois) {
+    if (roi.width < 16 || roi.height < 16)
+      continue;
+    if (params_.clahe_clip > 0.0) {
+      const int tiles_x = std::max(1, roi.width / params_.clahe_tile_px);
+      const int tiles_y = std::max(1, roi.height / params_.clahe_tile_px);
+      clahe_->setTilesGridSize(cv::Size(tiles_x, tiles_y));
+      clahe_->apply(gray_(roi), roi_gray_);
+    } else {
+      gray_(roi).copyTo(roi_gray_);
+    }
+    sift_->detectAndCompute(roi_gray_, cv::noArray(), roi_keypoints_, roi_descriptors_);
+    if (roi_descriptors_.empty())
+      continue;
+    const cv::Point2f offset(static_cast<float>(roi.x), static_cast<float>(roi.y));
+    for (cv::KeyPoint k : roi_keypoints_) {
+      k.pt += offset;
+      keypoints_.push_back(k);
+    }
+    if (rows == 0)
+      roi_descriptors_.copyTo(descriptors_);
+    else
+      descriptors_.push_back(roi_descriptors_);
+    rows += roi_descriptors_.rows;
+  }
+  if (rows < params_.min_matches) {
+    why_ = "only " + std::to_string(rows) + " SIFT features in the search region";
     return false;
   }
-  sift_->detectAndCompute(gray_(roi), cv::noArray(), keypoints_, descriptors_);
-  if (descriptors_.rows < params_.min_matches) {
-    why_ = "only " + std::to_string(descriptors_.rows) + " SIFT features in the frame";
-    return false;
-  }
-  target_->index->knnSearch(descriptors_, knn_indices_, knn_dists_, kKnn,
+  target_->index->knnSearch(descriptors_.rowRange(0, rows), knn_indices_, knn_dists_, kKnn,
                             cv::flann::SearchParams(params_.flann_checks));
   for (std::size_t v = 0; v < match_db_.size(); ++v) {
     match_db_[v].clear();
     match_frame_[v].clear();
   }
   const float ratio2 = static_cast<float>(params_.ratio_test * params_.ratio_test);
-  const cv::Point2f offset(static_cast<float>(roi.x), static_cast<float>(roi.y));
-  for (int i = 0; i < descriptors_.rows; ++i) {
+  for (int i = 0; i < rows; ++i) {
     const int row = knn_indices_.at<int>(i, 0);
     if (row < 0 || row >= static_cast<int>(target_->row_view.size()))
       continue;
     const auto v = static_cast<std::size_t>(target_->row_view[static_cast<std::size_t>(row)]);
     const auto f = static_cast<std::size_t>(target_->row_feature[static_cast<std::size_t>(row)]);
     // Lowe's ratio test against the nearest neighbour elsewhere on the object: the database
-    // holds each spot at several scales, and those copies are not rivals. FLANN's L2
-    // distances are squared, hence the squared ratio.
+    // holds each spot at several scales (and, a box wearing its print on every face, on several
+    // faces), and those copies are not rivals. FLANN's L2 distances are squared, hence the
+    // squared ratio.
     const float d0 = knn_dists_.at<float>(i, 0);
     float d1 = -1.0f;
     for (int j = 1; j < kKnn && d1 < 0.0f; ++j) {
@@ -185,17 +246,28 @@ bool SurfaceObjectDetector::searchSift(const cv::Rect& roi) {
         continue;
       const auto vj = static_cast<std::size_t>(target_->row_view[static_cast<std::size_t>(r)]);
       const auto fj = static_cast<std::size_t>(target_->row_feature[static_cast<std::size_t>(r)]);
-      if (vj != v || cv::norm(target_->views[vj].keypoints_px[fj] -
-                              target_->views[v].keypoints_px[f]) > kSameSpotPx)
+      if (!sameSpot(target_->views[vj], fj, target_->views[v], f))
         d1 = knn_dists_.at<float>(i, j);
     }
     if (d1 >= 0.0f && !(d0 < ratio2 * d1))
       continue;
-    match_db_[v].push_back(target_->views[v].keypoints_px[f]);
-    match_frame_[v].push_back(keypoints_[static_cast<std::size_t>(i)].pt + offset);
+    // A box's faces wear one print: their matches are pooled in the first face's image
+    // (scaled by the faces' sizes), so a small face's few matches per image add up to one
+    // homography; finish() then tells the face by its metric size.
+    const ObjectView& from = target_->views[v];
+    cv::Point2f p = from.keypoints_px[f];
+    std::size_t pool = v;
+    if (isBoxFace(from)) {
+      pool = static_cast<std::size_t>(first_box_face_);
+      const ObjectView& to = target_->views[pool];
+      p.x *= static_cast<float>(to.image_size.width) / static_cast<float>(from.image_size.width);
+      p.y *= static_cast<float>(to.image_size.height) / static_cast<float>(from.image_size.height);
+    }
+    match_db_[pool].push_back(p);
+    match_frame_[pool].push_back(keypoints_[static_cast<std::size_t>(i)].pt);
   }
-  int best_inliers = 0, best_view = -1, most_matches = 0;
-  cv::Matx33d best_H;
+  candidates_.clear();
+  int most_matches = 0;
   std::string best_why = "too few RANSAC inliers";
   for (std::size_t v = 0; v < match_db_.size(); ++v) {
     const int n = static_cast<int>(match_db_[v].size());
@@ -207,7 +279,7 @@ bool SurfaceObjectDetector::searchSift(const cv::Rect& roi) {
     if (H.empty())
       continue;
     const int inliers = cv::countNonZero(inlier_mask_);
-    if (inliers < params_.min_inliers || inliers <= best_inliers)
+    if (inliers < params_.min_inliers)
       continue;
     const cv::Matx33d Hx(H);
     const std::string why =
@@ -216,21 +288,26 @@ bool SurfaceObjectDetector::searchSift(const cv::Rect& roi) {
       best_why = why;
       continue;
     }
-    best_inliers = inliers;
-    best_view = static_cast<int>(v);
-    best_H = Hx;
+    candidates_.push_back({static_cast<int>(v), inliers, Hx});
   }
-  if (best_view < 0) {
-    why_ = "'" + target_->name + "' not found: " + std::to_string(most_matches) +
-           " ratio-test matches (" + best_why + ")";
-    return false;
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.inliers > b.inliers; });
+  const std::size_t tries =
+      std::min(candidates_.size(), static_cast<std::size_t>(std::max(1, params_.max_candidates)));
+  for (std::size_t k = 0; k < tries; ++k) {
+    H_ = candidates_[k].H;
+    view_ = candidates_[k].view;
+    result_.inliers = candidates_[k].inliers;
+    result_.tracking = false;
+    if (finish(frame)) {
+      frames_since_verify_ = 0;
+      return true;
+    }
+    best_why = why_;
   }
-  H_ = best_H;
-  view_ = best_view;
-  result_.inliers = best_inliers;
-  result_.tracking = false;
-  frames_since_verify_ = 0;
-  return true;
+  why_ = "'" + target_->name + "' not found: " + std::to_string(most_matches) +
+         " ratio-test matches (" + best_why + ")";
+  return false;
 }
 
 bool SurfaceObjectDetector::track() {
@@ -308,10 +385,65 @@ void SurfaceObjectDetector::seedTracks() {
   reseed_ = false;
 }
 
+bool SurfaceObjectDetector::facePlane(const CameraIntrinsics& K, Eigen::Vector3d& n, double& d) {
+  // Start: the homography's normal, the offset the median over the face's depth pixels (robust
+  // to holes and to a hand over part of it). Then a least-squares refit on the depth points
+  // within a band around that plane (which drops the table or a neighbouring face that the
+  // outline's few pixels of error sample), twice, the band halved: the homography's normal of a
+  // small or oblique face is loose, depth pins it.
+  const cv::Rect box = cv::boundingRect(result_.mask);
+  plane_offsets_.clear();
+  plane_points_.clear();
+  for (int v = box.y; v < box.br().y; v += 2) {
+    const unsigned char* m = result_.mask.ptr<unsigned char>(v);
+    const float* z = depth_.ptr<float>(v);
+    for (int u = box.x; u < box.br().x; u += 2)
+      if (m[u] != 0 && z[u] > 0.0f) {
+        plane_points_.push_back(ray(K, u, v) * z[u]);
+        plane_offsets_.push_back(n.dot(plane_points_.back()));
+      }
+  }
+  if (plane_offsets_.size() < 8)
+    return false;
+  const auto mid = plane_offsets_.begin() + static_cast<long>(plane_offsets_.size() / 2);
+  std::nth_element(plane_offsets_.begin(), mid, plane_offsets_.end());
+  d = *mid;
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    int count = 0;
+    const double band = pass == 0 ? params_.plane_fit_band_m : 0.5 * params_.plane_fit_band_m;
+    for (const Eigen::Vector3d& p : plane_points_)
+      if (std::abs(n.dot(p) - d) < band) {
+        mean += p;
+        ++count;
+      }
+    if (count < 30)
+      return true;
+    mean /= count;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d& p : plane_points_)
+      if (std::abs(n.dot(p) - d) < band)
+        cov += (p - mean) * (p - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    // A face seen as a sliver (its second extent under ~1 cm) gives no normal: keep H's.
+    if (eig.eigenvalues()(1) < 1e-5 * count)
+      return true;
+    Eigen::Vector3d fitted = eig.eigenvectors().col(0);
+    if (fitted.dot(n) < 0.0)
+      fitted = -fitted;
+    if (fitted.dot(n) < std::cos(0.6))  // > 35° from H's: the fit caught something else
+      return true;
+    n = fitted;
+    d = n.dot(mean);
+  }
+  return true;
+}
+
 bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
   const ObjectView& view = target_->views[static_cast<std::size_t>(view_)];
   const CameraIntrinsics& K = frame.intrinsics;
   result_.face = view.face;
+  result_.on_axis = false;
   result_.corners_px = mapCorners(H_, view.imageCorners());
   const bool rectangular = view.outline_px.size() == 4;
   if (params_.refine_edges && rectangular)
@@ -332,10 +464,14 @@ bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
   }
   cv::fillPoly(result_.mask, std::vector<std::vector<cv::Point>>{poly_}, cv::Scalar(255));
 
-  // θz: direction of the database image's x axis on the plane, about the optical axis.
+  // θz: direction of the database image's x axis, turned into the world, about world z.
   Eigen::Vector3d r1, r2;
   planeAxes(H_, K, r1, r2);
-  result_.theta_z_rad = std::atan2(r1.y(), r1.x());
+  auto yawOf = [&](const Eigen::Vector3d& x_camera) {
+    const Eigen::Vector3d x_world = R_world_camera_ * x_camera;
+    return std::atan2(x_world.y(), x_world.x());
+  };
+  result_.theta_z_rad = yawOf(r1);
 
   const cv::Point2f c = apply(H_, view.centre_px);
   result_.has_position = false;
@@ -346,47 +482,44 @@ bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
     result_.reason = "no depth in the frame: 3D position unknown";
     return true;
   }
-  // The face's plane n·p = d: its normal from the homography, its offset the median over the
-  // face's depth pixels (robust to holes and to a hand over part of it).
-  const Eigen::Vector3d n = r1.cross(r2).normalized();
-  const cv::Rect box = cv::boundingRect(result_.mask);
-  plane_offsets_.clear();
-  for (int v = box.y; v < box.br().y; v += 2) {
-    const unsigned char* m = result_.mask.ptr<unsigned char>(v);
-    const float* z = depth_.ptr<float>(v);
-    for (int u = box.x; u < box.br().x; u += 2)
-      if (m[u] != 0 && z[u] > 0.0f)
-        plane_offsets_.push_back(n.dot(ray(K, u, v) * z[u]));
-  }
-  if (plane_offsets_.size() < 8) {
+  Eigen::Vector3d n = r1.cross(r2).normalized();
+  double d = 0.0;
+  if (!facePlane(K, n, d)) {
     result_.reason = "no depth on the object: 3D position unknown";
     return true;
   }
-  const auto mid = plane_offsets_.begin() + static_cast<long>(plane_offsets_.size() / 2);
-  std::nth_element(plane_offsets_.begin(), mid, plane_offsets_.end());
-  const double d = *mid;
   auto onPlane = [&](const cv::Point2f& px) {
     const Eigen::Vector3d r = ray(K, px.x, px.y);
     return Eigen::Vector3d(r * (d / n.dot(r)));
   };
-  // The match must have the object's size at this depth (rejects false matches and a wrong
-  // face of a box that wears the same print on every side).
+  // The match must have the object's size at this depth (rejects false matches). A box wears
+  // the same print on every face, stretched to it, so a homography from one face's image is
+  // just as valid onto another face: the measured size then says which face it is.
   if (view.hasMetricSize()) {
     std::array<Eigen::Vector3d, 4> P;
     for (std::size_t i = 0; i < 4; ++i)
       P[i] = onPlane(result_.corners_px[i]);
     const double w = 0.5 * ((P[1] - P[0]).norm() + (P[2] - P[3]).norm());
     const double h = 0.5 * ((P[3] - P[0]).norm() + (P[2] - P[1]).norm());
-    if (std::abs(w / view.width_m - 1.0) > params_.max_size_error ||
-        std::abs(h / view.height_m - 1.0) > params_.max_size_error) {
+    auto misfit = [&](const ObjectView& v) {
+      return std::max(std::abs(w / v.width_m - 1.0), std::abs(h / v.height_m - 1.0));
+    };
+    const ObjectView* best = &view;
+    if (isBoxFace(view))
+      for (const ObjectView& other : target_->views)
+        if (isBoxFace(other) && misfit(other) < misfit(*best))
+          best = &other;
+    if (misfit(*best) > params_.max_size_error) {
       why_ = "'" + target_->name + "' match is " + std::to_string(w * 1000).substr(0, 5) + " x " +
              std::to_string(h * 1000).substr(0, 5) + " mm at its depth, the object's " + view.face +
              " is " + std::to_string(view.width_m * 1000).substr(0, 5) + " x " +
              std::to_string(view.height_m * 1000).substr(0, 5) + " mm";
       return false;
     }
+    result_.face = best->face;
   }
   // Occluders (a hand above the object) are nearer than the plane: not part of the object.
+  const cv::Rect box = cv::boundingRect(result_.mask);
   for (int v = box.y; v < box.br().y; ++v) {
     unsigned char* m = result_.mask.ptr<unsigned char>(v);
     const float* z = depth_.ptr<float>(v);
@@ -403,13 +536,29 @@ bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
   morph_tmp_.copyTo(result_.mask(box));
   // With the plane known, θz from the (edge-refined) top and bottom sides laid onto it: less
   // sensitive than the homography's perspective terms, which a few tracked points pin loosely.
+  // A vertical face's x axis is horizontal, so its yaw is that of up × normal, and depth gives
+  // the normal better than a small face's outline (whose sides are a few tens of pixels).
   if (rectangular) {
-    const Eigen::Vector3d x_axis =
-        (onPlane(result_.corners_px[1]) - onPlane(result_.corners_px[0])) +
-        (onPlane(result_.corners_px[2]) - onPlane(result_.corners_px[3]));
-    result_.theta_z_rad = std::atan2(x_axis.y(), x_axis.x());
+    Eigen::Vector3d x_axis = (onPlane(result_.corners_px[1]) - onPlane(result_.corners_px[0])) +
+                             (onPlane(result_.corners_px[2]) - onPlane(result_.corners_px[3]));
+    const Eigen::Vector3d up = R_world_camera_.transpose() * Eigen::Vector3d::UnitZ();
+    if (std::abs(n.dot(up)) < std::sin(30.0 * std::numbers::pi / 180.0)) {
+      const Eigen::Vector3d horizontal = up.cross(-n);  // −n: the face's outward normal
+      x_axis = horizontal.dot(x_axis) >= 0.0 ? horizontal : Eigen::Vector3d(-horizontal);
+    }
+    result_.theta_z_rad = yawOf(x_axis);
   }
   result_.p_camera_centre = onPlane(c);
+  if (view.radius_m > 0.0) {
+    // A cylinder's label: the reported point is its axis, one radius behind the label's
+    // centre along the horizontal part of the line of sight (the chord faces the camera).
+    const Eigen::Vector3d up = R_world_camera_.transpose() * Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d sight = result_.p_camera_centre - result_.p_camera_centre.dot(up) * up;
+    if (sight.norm() > 1e-6) {
+      result_.p_camera_centre += view.radius_m * sight.normalized();
+      result_.on_axis = true;
+    }
+  }
   result_.packet.p_camera_target = result_.p_camera_centre;
   result_.has_position = true;
   return true;

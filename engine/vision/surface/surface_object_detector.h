@@ -4,15 +4,19 @@
 // homography checked for sanity, the outline refined on straight edges (Canny + PPHT), and
 // the face's centre in 3D from depth. After a lock it tracks (KLT + homography refit) instead
 // of searching the whole frame again, and falls back to SIFT, first near the object, then
-// everywhere, when tracking degrades.
+// everywhere, when tracking degrades. A first search runs SIFT only where depth shows something
+// standing on the table (candidate_regions.h), the whole frame only when that finds nothing.
 
+#include <Eigen/Core>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string_view>
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/surface/candidate_regions.h"
 #include "engine/vision/surface/edge_refine.h"
 #include "engine/vision/surface/object_database.h"
 #include "engine/vision/surface/surface_detection.h"
@@ -39,17 +43,29 @@ class SurfaceObjectDetector {
   const SurfaceParams& params() const { return params_; }
 
  private:
-  bool searchSift(const cv::Rect& roi);
+  /// A homography from SIFT matches, not yet checked against depth.
+  struct Candidate {
+    int view = -1;
+    int inliers = 0;
+    cv::Matx33d H;
+  };
+  /// SIFT in `rois` (frame pixels), matched against the target's views; the plausible
+  /// homographies are tried against depth (finish) best first. True when one passed.
+  bool search(const RgbdFrame& frame, const std::vector<cv::Rect>& rois);
   bool track();
   void seedTracks();
   bool finish(const RgbdFrame& frame);
   void fail(VisionStatus status, std::string reason);
   cv::Rect searchRegion() const;
+  /// The face's plane n·p = d in the camera frame, n from the homography refined on depth.
+  bool facePlane(const CameraIntrinsics& K, Eigen::Vector3d& n, double& d);
 
   std::shared_ptr<const ObjectDatabase> database_;
   SurfaceParams params_;
   const ObjectEntry* target_ = nullptr;
+  int first_box_face_ = -1;  ///< The view a box's pooled face matches are expressed in.
   cv::Ptr<cv::SIFT> sift_;
+  cv::Ptr<cv::CLAHE> clahe_;
 
   // Per-frame state.
   cv::Mat gray_;
@@ -57,6 +73,7 @@ class SurfaceObjectDetector {
   bool has_depth_ = false;
   bool has_prev_stamp_ = false;
   double prev_stamp_s_ = 0.0;
+  Eigen::Matrix3d R_world_camera_ = Eigen::Matrix3d::Identity();
   std::string why_;  ///< Why the last search or track failed.
 
   // Lock: the homography database view → frame.
@@ -66,9 +83,15 @@ class SurfaceObjectDetector {
   int frames_since_verify_ = 0;
   bool reseed_ = false;
 
+  // Where to search: regions standing on the table (from depth), or the whole frame.
+  CandidateWorkspace candidate_ws_;
+  std::vector<cv::Rect> rois_;
+  std::vector<Candidate> candidates_;
+
   // SIFT search buffers.
-  std::vector<cv::KeyPoint> keypoints_;
-  cv::Mat descriptors_, knn_indices_, knn_dists_;
+  cv::Mat roi_gray_;
+  std::vector<cv::KeyPoint> keypoints_, roi_keypoints_;
+  cv::Mat descriptors_, roi_descriptors_, knn_indices_, knn_dists_;
   std::vector<std::vector<cv::Point2f>> match_db_, match_frame_;
   cv::Mat inlier_mask_;
 
@@ -85,6 +108,7 @@ class SurfaceObjectDetector {
   EdgeRefineWorkspace edge_ws_;
   std::vector<cv::Point> poly_;
   std::vector<double> plane_offsets_;
+  std::vector<Eigen::Vector3d> plane_points_;
   cv::Mat morph_tmp_;
 
   SurfaceDetection result_;

@@ -2,6 +2,7 @@
 // Thresholds of the surface detector. Paper values where there is one; otherwise what the
 // simulator's views and OpenCV's box_in_scene.png need, measured in tests/vision/surface.
 
+#include "engine/vision/surface/candidate_regions.h"
 #include "engine/vision/surface/sift_features.h"
 
 namespace handover::vision {
@@ -28,8 +29,22 @@ struct SurfaceParams {
   int klt_levels = 3;
   int min_track_inliers = 12;       ///< Fewer: fall back to a SIFT search.
   double min_track_fraction = 0.5;  ///< Of the seeded points still inliers; else reseed.
-  int verify_every_frames = 10;     ///< Re-anchor on SIFT in a region around the object (drift).
-  double roi_margin = 0.5;          ///< Search region = quad's bounding box grown by this fraction.
+  /// Re-anchor on SIFT in a region around the object (KLT drifts): rare, so that the p90 of the
+  /// per-frame time stays a tracking frame's.
+  int verify_every_frames = 15;
+  double roi_margin = 0.2;  ///< Search region = quad's bounding box grown by this fraction.
+
+  // First search: SIFT only in what stands on the table (candidate_regions.h).
+  bool use_candidate_regions = true;
+  CandidateParams candidates;
+  int max_frame_features = 800;  ///< SIFT keypoints kept per region (strongest first).
+  /// CLAHE on the grey search region before SIFT (0 = off): the dark preset's print is a few
+  /// grey levels deep, under SIFT's contrast threshold; local equalisation lifts it.
+  double clahe_clip = 2.0;
+  int clahe_tile_px = 64;
+  int max_candidates = 3;  ///< Homographies tried against depth per search, most inliers first.
+  /// Depth refit of the face's plane: points within this of the homography's plane count.
+  double plane_fit_band_m = 0.01;
 
   // Outline refinement (000 §3A: Canny, PPHT and morphology).
   bool refine_edges = true;

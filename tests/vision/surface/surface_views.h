@@ -1,12 +1,14 @@
 #pragma once
 // Camera poses and ground truth for the surface detector's tests and bench: an eye-in-hand
-// camera above an object on the table, looking (nearly) straight down.
+// camera approaching an object that stands on the table, obliquely from the robot's side (as
+// 000 §3B's side grasp does) or from straight above.
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "engine/robot/camera_intrinsics.h"
 #include "tests/vision/common/vision_scene.h"
 
 namespace handover::test {
@@ -43,6 +45,67 @@ inline SurfaceTruth boxTopTruth(const VisionScene& scene, const Eigen::Isometry3
   const Eigen::Vector3d axis =
       T_camera_world.linear() * (T_world_object.linear() * -Eigen::Vector3d::UnitY());
   return {T_camera_world * top, std::atan2(axis.y(), axis.x())};
+}
+
+/// Camera `distance_m` from `target_world`, looking at it (image up = world +z) from `elevation`
+/// above the horizontal, at `azimuth` about world z from the direction `toward_robot` (the
+/// object's −x: objects stand turned toward the robot's base).
+inline Eigen::Isometry3d cameraOblique(
+    const Eigen::Vector3d& target_world, const Eigen::Vector3d& toward_robot, double azimuth_rad,
+    double elevation_rad, double distance_m,
+    const Eigen::Vector3d& look_offset = Eigen::Vector3d::Zero()) {
+  Eigen::Vector3d h(toward_robot.x(), toward_robot.y(), 0.0);
+  h = Eigen::AngleAxisd(azimuth_rad, Eigen::Vector3d::UnitZ()) * h.normalized();
+  const Eigen::Vector3d eye =
+      target_world + distance_m * (std::cos(elevation_rad) * h +
+                                   std::sin(elevation_rad) * Eigen::Vector3d::UnitZ());
+  return opticalLookAt(eye, target_world + look_offset);
+}
+
+/// Truth for a detection of face `face` ("top", "end", "side" of a box: sim/tools/
+/// render_object_images.cpp; a cylinder's label): where the detector's definition puts the
+/// centre and θz. A box: the centre of the visible face of that pair (opposite faces wear the
+/// same print; the one facing the camera), θz the world yaw of that face's image x axis
+/// (right = up × outward normal), modulo π. A cylinder: its axis at mid-height (the label spans
+/// the height), θz the yaw of the object's −y (the label's chord x, seen from −x), modulo 2π.
+struct FaceTruth {
+  Eigen::Vector3d p_camera_centre = Eigen::Vector3d::Zero();
+  double theta_z_rad = 0.0;
+  double theta_period_rad = 2 * std::numbers::pi;
+};
+
+inline FaceTruth faceTruth(const VisionScene& scene, const Eigen::Isometry3d& T_world_camera,
+                           const std::string& face) {
+  auto& world = const_cast<VisionScene&>(scene).world();
+  const sim::SimObject& object = world.taskObject();
+  const Eigen::Isometry3d T_wo = object.T_world_object();
+  const Eigen::Isometry3d T_cw = T_world_camera.inverse();
+  FaceTruth t;
+  auto yaw = [](const Eigen::Vector3d& v) { return std::atan2(v.y(), v.x()); };
+  if (object.spec().shape != sim::ObjectShape::Box) {
+    t.p_camera_centre = T_cw * T_wo.translation();
+    t.theta_z_rad = yaw(T_wo.linear() * -Eigen::Vector3d::UnitY());
+    return t;
+  }
+  const Eigen::Vector3d half = object.spec().halfExtents();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitX();
+  if (face == "end" || face == "side") {
+    normal = face == "end" ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    up = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d to_eye = T_wo.inverse() * T_world_camera.translation();
+    if (to_eye.dot(normal) < 0.0)
+      normal = -normal;
+  }
+  t.p_camera_centre = T_cw * (T_wo * normal.cwiseProduct(half));
+  t.theta_z_rad = yaw(T_wo.linear() * up.cross(normal));
+  t.theta_period_rad = std::numbers::pi;
+  return t;
+}
+
+/// |a − b| modulo `period`, in [0, period/2].
+inline double angleErr(double a, double b, double period) {
+  double d = std::fmod(std::abs(a - b), period);
+  return std::min(d, period - d);
 }
 
 /// Wraps an angle difference into (−π, π].

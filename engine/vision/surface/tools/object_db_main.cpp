@@ -2,7 +2,8 @@
 //
 //   handover-object-db --images DIR --out DIR
 //
-// DIR/images.yml lists the images (id, name, face, file, width_m, height_m), as the simulator's
+// DIR/images.yml lists the images (id, name, face, file, width_m, height_m, optional radius_m
+// for a cylinder's label), as the simulator's
 // handover-object-images writes them or as anyone may for photographs. Engine-only: no sim.
 
 #include <filesystem>
@@ -51,7 +52,8 @@ int main(int argc, char** argv) {
         throw std::runtime_error((images / file).string() + ": cannot read image");
       db.addImage(static_cast<int>(e["id"]), static_cast<std::string>(e["name"]),
                   static_cast<std::string>(e["face"]), bgr, static_cast<double>(e["width_m"]),
-                  static_cast<double>(e["height_m"]), {}, (rel / file).string());
+                  static_cast<double>(e["height_m"]), {}, (rel / file).string(),
+                  e["radius_m"].empty() ? 0.0 : static_cast<double>(e["radius_m"]));
       std::cout << file << ": " << db.entries().back().views.back().keypoints_px.size()
                 << " SIFT features\n";
     }
