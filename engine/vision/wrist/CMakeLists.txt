@@ -5,6 +5,8 @@ add_library(handover_vision_wrist STATIC
   arm_sections.h
   depth_components.cpp
   depth_components.h
+  object_surface.cpp
+  object_surface.h
   quadratic_fit.cpp
   quadratic_fit.h
   wrist_model_detector.cpp

@@ -13,13 +13,14 @@ constexpr int kAxisSampleStep = 2;  // every 2nd pixel both ways: a quarter of t
 }  // namespace
 
 const ArmAxis& ArmSectionScanner::estimateAxis(const cv::Mat1b& region, const cv::Mat1f& depth_m,
-                                               const CameraIntrinsics& K) {
+                                               const CameraIntrinsics& K, const cv::Rect& bounds) {
+  const cv::Rect b = bounds & cv::Rect(0, 0, region.cols, region.rows);
   axis_ = ArmAxis{};
   depths_.clear();
-  for (int v = 0; v < region.rows; v += kAxisSampleStep) {
+  for (int v = b.y; v < b.y + b.height; v += kAxisSampleStep) {
     const unsigned char* m = region.ptr<unsigned char>(v);
     const float* z = depth_m.ptr<float>(v);
-    for (int u = 0; u < region.cols; u += kAxisSampleStep)
+    for (int u = b.x; u < b.x + b.width; u += kAxisSampleStep)
       if (m[u] != 0 && z[u] > 0.f)
         depths_.push_back(z[u]);
   }
@@ -40,10 +41,10 @@ const ArmAxis& ArmSectionScanner::estimateAxis(const cv::Mat1b& region, const cv
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d sum_sq = Eigen::Matrix3d::Zero();
   double n_far = 0, n_near = 0, nu = 0, nv = 0;
-  for (int v = 0; v < region.rows; v += kAxisSampleStep) {
+  for (int v = b.y; v < b.y + b.height; v += kAxisSampleStep) {
     const unsigned char* m = region.ptr<unsigned char>(v);
     const float* z = depth_m.ptr<float>(v);
-    for (int u = 0; u < region.cols; u += kAxisSampleStep) {
+    for (int u = b.x; u < b.x + b.width; u += kAxisSampleStep) {
       if (m[u] == 0 || !(z[u] > 0.f))
         continue;
       if (z[u] > z_mid) {
@@ -79,10 +80,10 @@ const ArmAxis& ArmSectionScanner::estimateAxis(const cv::Mat1b& region, const cv
   axis_.normal = {-dir.y, dir.x};
   // Where the forearm's far end is along the axis: the scan starts there.
   float s_far = 0.f;
-  for (int v = 0; v < region.rows; v += kAxisSampleStep) {
+  for (int v = b.y; v < b.y + b.height; v += kAxisSampleStep) {
     const unsigned char* m = region.ptr<unsigned char>(v);
     const float* z = depth_m.ptr<float>(v);
-    for (int u = 0; u < region.cols; u += kAxisSampleStep)
+    for (int u = b.x; u < b.x + b.width; u += kAxisSampleStep)
       if (m[u] != 0 && z[u] > z_mid)
         s_far = std::min(s_far, (cv::Point2f(float(u), float(v)) - origin).dot(dir));
   }
@@ -94,17 +95,20 @@ const ArmAxis& ArmSectionScanner::estimateAxis(const cv::Mat1b& region, const cv
 const std::vector<ArmSection>& ArmSectionScanner::scan(const cv::Mat1b& region,
                                                        const cv::Mat1f& depth_m,
                                                        const CameraIntrinsics& K,
-                                                       const WristParams& params) {
+                                                       const WristParams& params,
+                                                       const cv::Rect& bounds) {
   sections_.clear();
   fx_ = K.fx;
   if (!axis_.ok)
     return sections_;
   const cv::Point2f o = axis_.origin_px, e = axis_.dir, n = axis_.normal;
-  // Extent of the image along the axis and across it (the region lies inside).
+  // Extent of the region's bounding box along the axis and across it.
+  const cv::Rect b = bounds & cv::Rect(0, 0, region.cols, region.rows);
+  const float x0 = float(b.x), y0 = float(b.y), x1 = float(b.x + b.width - 1),
+              y1 = float(b.y + b.height - 1);
   float s_lo = 1e9f, s_hi = -1e9f, t_lo = 1e9f, t_hi = -1e9f;
-  for (const cv::Point2f c : {cv::Point2f(0, 0), cv::Point2f(float(region.cols - 1), 0),
-                              cv::Point2f(0, float(region.rows - 1)),
-                              cv::Point2f(float(region.cols - 1), float(region.rows - 1))}) {
+  for (const cv::Point2f c :
+       {cv::Point2f(x0, y0), cv::Point2f(x1, y0), cv::Point2f(x0, y1), cv::Point2f(x1, y1)}) {
     const cv::Point2f d = c - o;
     s_lo = std::min(s_lo, d.dot(e));
     s_hi = std::max(s_hi, d.dot(e));

@@ -42,12 +42,14 @@ struct ArmSection {
 class ArmSectionScanner {
  public:
   /// Axis of the arm in `region` (CV_8UC1, nonzero = the arm's region) with depth `depth_m`.
+  /// Only pixels inside `bounds` (the region's bounding box) are looked at.
   const ArmAxis& estimateAxis(const cv::Mat1b& region, const cv::Mat1f& depth_m,
-                              const CameraIntrinsics& K);
+                              const CameraIntrinsics& K, const cv::Rect& bounds);
   /// Cross-sections every `section_step_px` along the axis, over the whole region, tracking
   /// the run that continues the previous one (the arm, not what lies beside it).
   const std::vector<ArmSection>& scan(const cv::Mat1b& region, const cv::Mat1f& depth_m,
-                                      const CameraIntrinsics& K, const WristParams& params);
+                                      const CameraIntrinsics& K, const WristParams& params,
+                                      const cv::Rect& bounds);
   /// Index of the wrist section (the last stably positive one), or −1 if no forearm run.
   int findWrist(const WristParams& params);
 

@@ -1,6 +1,6 @@
 #include "engine/vision/wrist/wrist_model_detector.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -18,9 +18,15 @@ constexpr double kLevelSkip_m = 0.10;
 /// (the hand held toward the camera hides the wrist), so the region must not break there;
 /// the cross-sections themselves stop at depth jumps.
 constexpr DepthJump kNoJump{1e3, 0.0};
-constexpr int kMinRegionPx = 100;
-constexpr int kMinPatchPx = 15;
-constexpr int kSmoothKernel = 7;  // px: the tracking point's depth averages ~50 readings
+constexpr int kMinRegionPx = 25;
+/// Readings of a 2×2 block this much behind its nearest are another surface (noise at 1.2 m:
+/// σ = 2 mm, a disparity step 4 mm).
+constexpr double kBlockSpread_m = 0.012;  // half-resolution pixels
+constexpr int kMinPiecePx = 3;
+/// Pieces of the object's face split off by fingers count when at least this fraction of the
+/// largest piece and next to it (half-resolution pixels).
+constexpr double kPieceFraction = 0.1;
+constexpr int kPieceReachPx = 4;
 
 double sectionLength(const std::vector<ArmSection>& s, int begin, int end, double fx) {
   double length = 0.0;
@@ -48,6 +54,7 @@ const WristDetection& WristModelDetector::detect(const RgbdFrame& frame) {
   out_.sections = out_.forearm_sections = 0;
   out_.forearm_length_m = 0.0;
   out_.wrist_px = {};
+  out_.object_surface = SurfaceModel{};
   wrist_ = -1;
   const std::string bad = checkFrame(frame, FrameNeeds::Depth);
   if (!bad.empty()) {
@@ -68,22 +75,93 @@ const WristDetection& WristModelDetector::detect(const RgbdFrame& frame) {
   if (sanitizeDepth(frame.depth_m, depth_) == 0)
     return fail(VisionStatus::InvalidInput, "depth has no valid reading (all zero or NaN)");
   const CameraIntrinsics& K = frame.intrinsics;
-  if (!findArm(K))
+  halve(K);
+  if (!findArm())
     return fail(VisionStatus::Lost,
                 "no forearm: no region whose cross-sections are stably "
                 "convex (a2 > 0, 000 Eq. 3)");
-  splitHandAndObject(K);
-  finish(K);
+  collectBeyondWrist();
+  const bool object = segmentObject(K);
+  paintFullResolution(K);
+  if (object) {
+    finish(K);
+    return out_;
+  }
+  // Nothing held (or too small to be an object): what lies beyond the wrist is the hand.
+  Eigen::Vector3d hand_sum = Eigen::Vector3d::Zero();
+  int hand_n = 0;
+  for (int v = beyond_box_.y; v < beyond_box_.y + beyond_box_.height; ++v) {
+    const unsigned char* b = beyond_.ptr<unsigned char>(v);
+    const float* z = half_.ptr<float>(v);
+    for (int u = beyond_box_.x; u < beyond_box_.x + beyond_box_.width; ++u) {
+      if (b[u] != 0 && z[u] > 0.f) {
+        hand_sum += K2_.backproject(u, v, z[u]);
+        ++hand_n;
+      }
+    }
+  }
+  if (hand_n == 0)
+    return fail(VisionStatus::Lost, "forearm found but nothing beyond the wrist");
+  out_.packet.status = VisionStatus::HandOnly;
+  out_.packet.p_camera_target = hand_sum / hand_n;
   return out_;
 }
 
-bool WristModelDetector::findArm(const CameraIntrinsics& K) {
+void WristModelDetector::halve(const CameraIntrinsics& K) {
+  const int rows = depth_.rows / 2, cols = depth_.cols / 2;
+  half_.create(rows, cols);
+  for (int v = 0; v < rows; ++v) {
+    const float* z0 = depth_.ptr<float>(2 * v);
+    const float* z1 = depth_.ptr<float>(2 * v + 1);
+    float* h = half_.ptr<float>(v);
+    for (int u = 0; u < cols; ++u) {
+      // Mean of the readings near the block's nearest one: a block straddling a silhouette
+      // takes the front surface, never a phantom depth between it and the background.
+      const float r[4] = {z0[2 * u], z0[2 * u + 1], z1[2 * u], z1[2 * u + 1]};
+      float nearest = 1e9f;
+      for (const float z : r)
+        if (z > 0.f)
+          nearest = std::min(nearest, z);
+      const float limit = nearest + static_cast<float>(kBlockSpread_m);
+      float sum = 0.f;
+      int n = 0;
+      for (const float z : r)
+        if (z > 0.f && z <= limit) {
+          sum += z;
+          ++n;
+        }
+      h[u] = n > 0 ? sum / float(n) : 0.f;
+    }
+  }
+  // The half-resolution pixel i covers full pixels 2i and 2i + 1: its centre is 2i + 0.5.
+  K2_ = K;
+  K2_.width = cols;
+  K2_.height = rows;
+  K2_.fx = K.fx / 2;
+  K2_.fy = K.fy / 2;
+  K2_.cx = (K.cx - 0.5) / 2;
+  K2_.cy = (K.cy - 0.5) / 2;
+}
+
+void WristModelDetector::selectRegion(const DepthComponent& c) {
+  region_.create(half_.size());
+  region_.setTo(0);
+  region_box_ = c.bbox;
+  for (int v = c.bbox.y; v < c.bbox.y + c.bbox.height; ++v) {
+    const int* l = regions_.labels().ptr<int>(v);
+    unsigned char* r = region_.ptr<unsigned char>(v);
+    for (int u = c.bbox.x; u < c.bbox.x + c.bbox.width; ++u)
+      r[u] = l[u] == c.label ? 255 : 0;
+  }
+}
+
+bool WristModelDetector::findArm() {
   const WristParams& p = params_;
   const int bins = static_cast<int>(std::ceil((p.max_range_m - p.min_range_m) / kBin_m));
   histogram_.assign(bins, 0);
-  for (int v = 0; v < depth_.rows; ++v) {
-    const float* z = depth_.ptr<float>(v);
-    for (int u = 0; u < depth_.cols; ++u) {
+  for (int v = 0; v < half_.rows; ++v) {
+    const float* z = half_.ptr<float>(v);
+    for (int u = 0; u < half_.cols; ++u) {
       const int b = static_cast<int>((z[u] - p.min_range_m) / kBin_m);
       if (z[u] >= p.min_range_m && b >= 0 && b < bins)
         ++histogram_[b];
@@ -95,7 +173,7 @@ bool WristModelDetector::findArm(const CameraIntrinsics& K) {
     double z_near = -1.0;
     for (int b = 0; b < bins; ++b) {
       const double z = p.min_range_m + (b + 0.5) * kBin_m;
-      if (z >= skip_below && histogram_[b] * z * z / (K.fx * K.fy) >= p.near_surface_m2) {
+      if (z >= skip_below && histogram_[b] * z * z / (K2_.fx * K2_.fy) >= p.near_surface_m2) {
         z_near = p.min_range_m + b * kBin_m;
         break;
       }
@@ -103,29 +181,37 @@ bool WristModelDetector::findArm(const CameraIntrinsics& K) {
     if (z_near < 0.0)
       return false;
     skip_below = z_near + kLevelSkip_m;
-    regions_.label(depth_, z_near, z_near + p.depth_window_m, kNoJump, kMinRegionPx);
-    int best_label = 0;
+    regions_.label(half_, z_near, z_near + p.depth_window_m, kNoJump, kMinRegionPx);
+    const DepthComponent* best = nullptr;
     double best_length = 0.0;
+    bool best_border = false;
     for (const DepthComponent& c : regions_.components()) {
-      if (c.areaM2(K.fx) < p.min_region_m2)
+      if (c.areaM2(K2_.fx) < p.min_region_m2)
         continue;
-      cv::compare(regions_.labels(), c.label, region_, cv::CMP_EQ);
-      scanner_.estimateAxis(region_, depth_, K);
-      const auto& s = scanner_.scan(region_, depth_, K, p);
+      selectRegion(c);
+      scanner_.estimateAxis(region_, half_, K2_, c.bbox);
+      const auto& s = scanner_.scan(region_, half_, K2_, p, c.bbox);
       const int wrist = scanner_.findWrist(p);
       if (wrist < 0)
         continue;
-      const double length = sectionLength(s, scanner_.forearmBegin(), wrist, K.fx);
-      if (length > best_length) {
+      const double length = sectionLength(s, scanner_.forearmBegin(), wrist, K2_.fx);
+      // A region that runs out of the frame is a table or the like rather than a hand held
+      // out in free space: such regions only count when no other one has a forearm.
+      const cv::Rect& b = c.bbox;
+      const bool border =
+          b.x == 0 || b.y == 0 || b.x + b.width == half_.cols || b.y + b.height == half_.rows;
+      if (best == nullptr || (best_border && !border) ||
+          (best_border == border && length > best_length)) {
         best_length = length;
-        best_label = c.label;
+        best_border = border;
+        best = &c;
       }
     }
-    if (best_label == 0)
+    if (best == nullptr)
       continue;
-    cv::compare(regions_.labels(), best_label, region_, cv::CMP_EQ);
-    scanner_.estimateAxis(region_, depth_, K);
-    scanner_.scan(region_, depth_, K, p);
+    selectRegion(*best);
+    scanner_.estimateAxis(region_, half_, K2_, best->bbox);
+    scanner_.scan(region_, half_, K2_, p, best->bbox);
     wrist_ = scanner_.findWrist(p);
     out_.forearm_length_m = best_length;
     return wrist_ >= 0;
@@ -133,162 +219,195 @@ bool WristModelDetector::findArm(const CameraIntrinsics& K) {
   return false;
 }
 
-void WristModelDetector::splitHandAndObject(const CameraIntrinsics& K) {
+void WristModelDetector::collectBeyondWrist() {
   const WristParams& p = params_;
   const std::vector<ArmSection>& s = scanner_.sections();
   const int begin = scanner_.forearmBegin();
   out_.sections = static_cast<int>(s.size());
   out_.forearm_sections = wrist_ - begin + 1;
-  out_.wrist_px = {s[wrist_].end0_px, s[wrist_].end1_px};
-
-  // The forearm: the runs of its convex cross-sections.
+  out_.wrist_px = {s[wrist_].end0_px * 2.f + cv::Point2f(0.5f, 0.5f),
+                   s[wrist_].end1_px * 2.f + cv::Point2f(0.5f, 0.5f)};
   for (int i = begin; i <= wrist_; ++i)
-    cv::line(out_.forearm_mask, s[i].end0_px, s[i].end1_px, cv::Scalar(255), 2);
-  // Beyond the wrist: the rest of the region in front of the forearm's end (the arm recedes
-  // from the hand; what lies behind the wrist's depth is arm or body).
-  double wrist_z = 0.0;
+    cv::line(out_.forearm_mask, s[i].end0_px * 2.f, s[i].end1_px * 2.f, cv::Scalar(255), 3);
+
+  // Beyond the wrist: the hand is held out toward the camera, in front of its wrist, and
+  // the object stands in it. So: what lies past the wrist's cross-section along the arm and
+  // not behind the wrist (what is, is arm or body), and, anywhere in the region, what is
+  // clearly nearer than the wrist (an upright object may rise back over the forearm).
+  wrist_z_ = 0.0;
   int n = 0;
   for (int i = std::max(begin, wrist_ - 4); i <= wrist_; ++i, ++n)
-    wrist_z += s[i].depth_m;
-  wrist_z /= std::max(1, n);
-  const float z_limit = static_cast<float>(wrist_z + 0.03);
-  beyond_.create(region_.size());
-  for (int v = 0; v < region_.rows; ++v) {
+    wrist_z_ += s[i].depth_m;
+  wrist_z_ /= std::max(1, n);
+  const float z_limit = static_cast<float>(wrist_z_ + p.beyond_depth_margin_m);
+  const float z_front = static_cast<float>(wrist_z_ - p.in_front_of_wrist_m);
+  const ArmAxis& axis = scanner_.axis();
+  const float s_wrist = s[wrist_].s_px;
+  beyond_.create(half_.size());
+  beyond_.setTo(0);
+  samples_.clear();
+  int u0 = half_.cols, v0 = half_.rows, u1 = -1, v1 = -1;
+  for (int v = region_box_.y; v < region_box_.y + region_box_.height; ++v) {
     const unsigned char* r = region_.ptr<unsigned char>(v);
-    const unsigned char* f = out_.forearm_mask.ptr<unsigned char>(v);
-    const float* z = depth_.ptr<float>(v);
+    const float* z = half_.ptr<float>(v);
     unsigned char* b = beyond_.ptr<unsigned char>(v);
-    for (int u = 0; u < region_.cols; ++u)
-      b[u] = r[u] != 0 && f[u] == 0 && z[u] < z_limit ? 255 : 0;
-  }
-
-  // What continues the forearm in depth at its own distance is more forearm (the part the
-  // hand half hides); the hand is held toward the camera, in front of the wrist.
-  masked_depth_.create(depth_.size());
-  masked_depth_.setTo(0.f);
-  depth_.copyTo(masked_depth_, beyond_);
-  const DepthJump fine{p.finger_relief_m * 0.75, 0.004};
-  patches_.label(masked_depth_, p.min_range_m, p.max_range_m, fine, kMinPatchPx);
-  patch_area_.assign(patches_.components().size() + 1, 0.0);
-  for (const DepthComponent& pc : patches_.components())
-    patch_area_[pc.label] = pc.meanZ() > wrist_z - 0.02 ? -1.0 : 1.0;  // −1: forearm remnant
-  for (int v = 0; v < depth_.rows; ++v) {
-    const int* l = patches_.labels().ptr<int>(v);
-    unsigned char* b = beyond_.ptr<unsigned char>(v);
-    for (int u = 0; u < depth_.cols; ++u)
-      b[u] = l[u] != 0 && patch_area_[l[u]] > 0.0 ? 255 : 0;
-  }
-
-  // The object's surface: a quadric z(X, Y) fitted to what lies beyond the wrist, trimmed of
-  // what stands in front of it. Fingers and palm hold the object from the front and the side
-  // (000 Fig. 4b), so they are nearer than its surface by a finger's thickness; each pass
-  // drops what is nearer than the fit by more than finger_relief_m and refits the rest.
-  Eigen::Matrix<double, 6, 1> coef = Eigen::Matrix<double, 6, 1>::Zero();
-  auto basis = [&](int u, int v) {
-    const double X = (u - K.cx) / K.fx, Y = (v - K.cy) / K.fy;  // ray slopes: z-free
-    Eigen::Matrix<double, 6, 1> b;
-    b << 1.0, X, Y, X * X, X * Y, Y * Y;
-    return b;
-  };
-  bool have_fit = false;
-  for (int pass = 0; pass < 5; ++pass) {
-    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
-    int used = 0;
-    for (int v = 0; v < depth_.rows; v += 2) {
-      const unsigned char* b = beyond_.ptr<unsigned char>(v);
-      const float* z = depth_.ptr<float>(v);
-      for (int u = 0; u < depth_.cols; u += 2) {
-        if (b[u] == 0)
-          continue;
-        const Eigen::Matrix<double, 6, 1> phi = basis(u, v);
-        if (have_fit && z[u] < coef.dot(phi) - p.finger_relief_m)
-          continue;
-        M.selfadjointView<Eigen::Lower>().rankUpdate(phi);
-        rhs += phi * z[u];
-        ++used;
-      }
-    }
-    if (used < 12)
-      break;
-    M = M.selfadjointView<Eigen::Lower>();
-    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
-    if (ldlt.info() != Eigen::Success)
-      break;
-    coef = ldlt.solve(rhs);
-    have_fit = coef.allFinite();
-    if (!have_fit)
-      break;
-  }
-  for (int v = 0; v < depth_.rows; ++v) {
-    const unsigned char* b = beyond_.ptr<unsigned char>(v);
-    const float* z = depth_.ptr<float>(v);
-    unsigned char* h = out_.hand_mask.ptr<unsigned char>(v);
-    unsigned char* o = out_.object_mask.ptr<unsigned char>(v);
-    for (int u = 0; u < depth_.cols; ++u) {
-      if (b[u] == 0)
+    for (int u = region_box_.x; u < region_box_.x + region_box_.width; ++u) {
+      if (r[u] == 0 || z[u] >= z_limit)
         continue;
-      const bool in_front = !have_fit || z[u] < coef.dot(basis(u, v)) - p.finger_relief_m;
-      (in_front ? h : o)[u] = 255;
+      const cv::Point2f d(float(u) - axis.origin_px.x, float(v) - axis.origin_px.y);
+      if (d.dot(axis.dir) <= s_wrist && !(z[u] > 0.f && z[u] < z_front))
+        continue;
+      b[u] = 255;
+      u0 = std::min(u0, u);
+      u1 = std::max(u1, u);
+      v0 = std::min(v0, v);
+      v1 = std::max(v1, v);
+      if (z[u] <= 0.f)
+        continue;
+      const double zz = z[u];
+      const double tol = p.surface_tol_base_m + p.surface_tol_per_z2 * zz * zz;
+      SurfaceSample sample;
+      sample.X = static_cast<float>((u - K2_.cx) / K2_.fx);
+      sample.Y = static_cast<float>((v - K2_.cy) / K2_.fy);
+      sample.w = static_cast<float>(1.0 / zz);
+      sample.tol_w = static_cast<float>(p.fit_tol_fraction * tol / (zz * zz));
+      sample.behind_w = static_cast<float>(p.behind_surface_m / (zz * zz));
+      samples_.push_back(sample);
     }
+  }
+  beyond_box_ = u1 >= 0 ? cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1) : cv::Rect();
+}
+
+bool WristModelDetector::segmentObject(const CameraIntrinsics& K) {
+  const WristParams& p = params_;
+  object_half_.create(half_.size());
+  object_half_.setTo(0);
+  object_box_ = cv::Rect();
+  const SurfaceModel& m = fitter_.fit(samples_, p.surface);
+  if (!m.ok)
+    return false;
+  // The surface's inliers, in connected pieces: the object's face is the largest, and what
+  // the fingers split off from it next to it.
+  inlier_depth_.create(half_.size());
+  inlier_depth_.setTo(0.f);
+  const cv::Rect& bb = beyond_box_;
+  for (int v = bb.y; v < bb.y + bb.height; ++v) {
+    const unsigned char* b = beyond_.ptr<unsigned char>(v);
+    const float* z = half_.ptr<float>(v);
+    float* d = inlier_depth_.ptr<float>(v);
+    const double Y = (v - K2_.cy) / K2_.fy;
+    for (int u = bb.x; u < bb.x + bb.width; ++u) {
+      if (b[u] == 0 || z[u] <= 0.f)
+        continue;
+      const double zz = z[u];
+      const double tol = p.surface_tol_base_m + p.surface_tol_per_z2 * zz * zz;
+      if (std::abs(m.inverseDepth((u - K2_.cx) / K2_.fx, Y) - 1.0 / zz) < tol / (zz * zz))
+        d[u] = z[u];
+    }
+  }
+  pieces_.label(inlier_depth_, p.min_range_m, p.max_range_m, kNoJump, kMinPiecePx);
+  const DepthComponent* largest = nullptr;
+  for (const DepthComponent& c : pieces_.components())
+    if (largest == nullptr || c.area_px > largest->area_px)
+      largest = &c;
+  if (largest == nullptr)
+    return false;
+  keep_.assign(pieces_.components().size() + 2, 0);
+  cv::Rect near_box(largest->bbox.x - kPieceReachPx, largest->bbox.y - kPieceReachPx,
+                    largest->bbox.width + 2 * kPieceReachPx,
+                    largest->bbox.height + 2 * kPieceReachPx);
+  double area_m2 = 0.0;
+  cv::Rect box;
+  for (const DepthComponent& c : pieces_.components()) {
+    if (&c != largest &&
+        (c.area_px < kPieceFraction * largest->area_px || (c.bbox & near_box).area() == 0))
+      continue;
+    keep_[c.label] = 1;
+    area_m2 += c.areaM2(K2_.fx);
+    box = box.area() == 0 ? c.bbox : (box | c.bbox);
+  }
+  if (area_m2 < p.min_object_m2)
+    return false;
+  for (int v = box.y; v < box.y + box.height; ++v) {
+    const int* l = pieces_.labels().ptr<int>(v);
+    unsigned char* o = object_half_.ptr<unsigned char>(v);
+    for (int u = box.x; u < box.x + box.width; ++u)
+      o[u] = l[u] != 0 && keep_[l[u]] != 0 ? 255 : 0;
+  }
+  object_box_ = cv::Rect(2 * box.x - 4, 2 * box.y - 4, 2 * box.width + 8, 2 * box.height + 8) &
+                cv::Rect(0, 0, K.width, K.height);
+  out_.object_surface = m;
+  return true;
+}
+
+void WristModelDetector::paintFullResolution(const CameraIntrinsics& K) {
+  const WristParams& p = params_;
+  const SurfaceModel& m = out_.object_surface;
+  object_depth_.create(depth_.size());
+  const int hr = half_.rows, hc = half_.cols;
+  // The object: full-resolution pixels next to a half-resolution object pixel whose own
+  // reading lies on the fitted face; holes take their half-resolution pixel's verdict.
+  for (int v = object_box_.y; v < object_box_.y + object_box_.height; ++v) {
+    const float* z = depth_.ptr<float>(v);
+    unsigned char* o = out_.object_mask.ptr<unsigned char>(v);
+    float* d = object_depth_.ptr<float>(v);
+    const int hv = std::min(v / 2, hr - 1);
+    const double Y = (v - K.cy) / K.fy;
+    for (int u = object_box_.x; u < object_box_.x + object_box_.width; ++u) {
+      const int hu = std::min(u / 2, hc - 1);
+      const bool parent = object_half_(hv, hu) != 0;
+      bool near = parent;
+      for (int dv = -1; dv <= 1 && !near; ++dv)
+        for (int du = -1; du <= 1 && !near; ++du) {
+          const int y = hv + dv, x = hu + du;
+          near = y >= 0 && x >= 0 && y < hr && x < hc && object_half_(y, x) != 0;
+        }
+      if (!near || (!parent && beyond_(hv, hu) == 0 && half_(hv, hu) > 0.f))
+        continue;
+      const double w = m.inverseDepth((u - K.cx) / K.fx, Y);
+      if (z[u] > 0.f) {
+        const double zz = z[u];
+        const double tol =
+            p.full_res_tol_factor * (p.surface_tol_base_m + p.surface_tol_per_z2 * zz * zz);
+        if (std::abs(w - 1.0 / zz) >= tol / (zz * zz))
+          continue;
+      } else if (!parent) {
+        continue;
+      }
+      o[u] = 255;
+      d[u] = w > 0.0 ? static_cast<float>(1.0 / w) : 0.f;
+    }
+  }
+  // The hand: the rest beyond the wrist.
+  const cv::Rect hand_box =
+      cv::Rect(2 * beyond_box_.x, 2 * beyond_box_.y, 2 * beyond_box_.width, 2 * beyond_box_.height);
+  for (int v = hand_box.y; v < hand_box.y + hand_box.height; ++v) {
+    const unsigned char* b = beyond_.ptr<unsigned char>(v / 2);
+    const unsigned char* o = out_.object_mask.ptr<unsigned char>(v);
+    unsigned char* h = out_.hand_mask.ptr<unsigned char>(v);
+    for (int u = hand_box.x; u < hand_box.x + hand_box.width; ++u)
+      h[u] = b[u / 2] != 0 && o[u] == 0 ? 255 : 0;
   }
 }
 
 void WristModelDetector::finish(const CameraIntrinsics& K) {
-  const WristParams& p = params_;
-  // Object size on a plane facing the camera at its depth.
-  double object_m2 = 0.0;
-  Eigen::Vector3d hand_sum = Eigen::Vector3d::Zero();
-  int hand_n = 0;
-  for (int v = 0; v < depth_.rows; ++v) {
-    const float* z = depth_.ptr<float>(v);
-    const unsigned char* o = out_.object_mask.ptr<unsigned char>(v);
-    const unsigned char* h = out_.hand_mask.ptr<unsigned char>(v);
-    for (int u = 0; u < depth_.cols; ++u) {
-      const double a = double(z[u]) * z[u] / (K.fx * K.fy);
-      if (o[u] != 0)
-        object_m2 += a;
-      if (h[u] != 0) {
-        hand_sum += K.backproject(u, v, z[u]);
-        ++hand_n;
-      }
-    }
+  // Eq. 4–5 on the object's box only, with the fitted face's depth: Eq. 5's nearest point of
+  // raw Kinect depth would be its most negative noise sample.
+  CameraIntrinsics K_box = K;
+  K_box.cx -= object_box_.x;
+  K_box.cy -= object_box_.y;
+  out_.grasp = measureGraspArea(out_.object_mask(object_box_), object_depth_(object_box_), K_box,
+                                params_.gripper, grasp_ws_);
+  const bool has_band = out_.grasp.band_px.area() > 0;
+  if (has_band) {
+    out_.grasp.tracking_px += cv::Point2d(object_box_.x, object_box_.y);
+    out_.grasp.band_px += cv::Point(object_box_.x, object_box_.y);
   }
-  if (object_m2 >= p.min_object_m2) {
-    // Eq. 5 takes the nearest point of the grasp area: on raw Kinect depth that is the most
-    // negative noise sample, so the depth is averaged inside the object first.
-    const cv::Size k(kSmoothKernel, kSmoothKernel);
-    out_.object_mask.convertTo(weight_, CV_8U, 1.0 / 255.0);
-    masked_depth_.setTo(0.f);
-    depth_.copyTo(masked_depth_, out_.object_mask);
-    cv::boxFilter(masked_depth_, sum_z_, CV_32F, k, cv::Point(-1, -1), false);
-    cv::boxFilter(weight_, sum_w_, CV_32F, k, cv::Point(-1, -1), false);
-    object_depth_.create(depth_.size());
-    for (int v = 0; v < depth_.rows; ++v) {
-      const unsigned char* o = out_.object_mask.ptr<unsigned char>(v);
-      const float* sz = sum_z_.ptr<float>(v);
-      const float* sw = sum_w_.ptr<float>(v);
-      float* d = object_depth_.ptr<float>(v);
-      for (int u = 0; u < depth_.cols; ++u)
-        d[u] = o[u] != 0 && sw[u] > 0.5f ? sz[u] / sw[u] : 0.f;
-    }
-    out_.grasp = measureGraspArea(out_.object_mask, object_depth_, K, p.gripper, grasp_ws_);
-    out_.packet.status = VisionStatus::ObjectSegmented;
-    out_.packet.p_camera_target =
-        out_.grasp.tracking_px.x >= 0.0 ? out_.grasp.p_camera_tracking : out_.grasp.p_camera_centre;
-    if (out_.grasp.tracking_px.x < 0.0)
-      out_.reason = "object wider than the gripper everywhere: no grasp area (000 Eq. 4)";
-    return;
-  }
-  // Nothing held (or too small to be an object): the object pixels belong to the hand.
-  cv::bitwise_or(out_.hand_mask, out_.object_mask, out_.hand_mask);
-  out_.object_mask.setTo(0);
-  if (hand_n == 0) {
-    fail(VisionStatus::Lost, "forearm found but nothing beyond the wrist");
-    return;
-  }
-  out_.packet.status = VisionStatus::HandOnly;
-  out_.packet.p_camera_target = hand_sum / hand_n;
+  out_.packet.status = VisionStatus::ObjectSegmented;
+  out_.packet.p_camera_target =
+      has_band ? out_.grasp.p_camera_tracking : out_.grasp.p_camera_centre;
+  if (!has_band)
+    out_.reason = "object wider than the gripper everywhere: no grasp area (000 Eq. 4)";
 }
 
 }  // namespace handover::vision

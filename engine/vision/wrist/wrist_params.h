@@ -4,6 +4,7 @@
 
 #include "engine/vision/grasp_area.h"
 #include "engine/vision/wrist/depth_components.h"
+#include "engine/vision/wrist/object_surface.h"
 
 namespace handover::vision {
 
@@ -21,7 +22,7 @@ struct WristParams {
   /// Smallest region worth looking at (m² at its depth).
   double min_region_m2 = 0.003;
 
-  // --- Cross-sections across the forearm (000 Eq. 3).
+  // --- Cross-sections across the forearm (000 Eq. 3), in half-resolution pixels.
   int section_step_px = 1;  ///< Spacing of the cross-sections along the arm's axis.
   int section_gap_px = 3;   ///< Holes in a cross-section shorter than this are bridged.
   int min_section_points = 8;
@@ -46,12 +47,27 @@ struct WristParams {
   int max_glitch_sections = 2;
 
   // --- Beyond the wrist: hand and object (000 Fig. 4b).
-  /// Wrist to finger tips of a hand (palm ~10 cm + fingers ~8 cm, curled less).
-  double hand_length_m = 0.20;
-  double hand_half_width_m = 0.06;  ///< Half the hand's breadth plus the thumb.
-  /// Fingers lying on an object stand in front of its surface by at least their thickness
-  /// (~1.5 cm); this much nearer than the object's fitted surface is hand.
-  double finger_relief_m = 0.008;
+  /// What lies this much behind the wrist's depth is more forearm or the body: the hand is
+  /// held out toward the camera in front of its wrist.
+  double beyond_depth_margin_m = 0.03;
+  /// ...and what is this much nearer than the wrist is hand or object wherever it lies (the
+  /// forearm recedes from the wrist: its sections before the wrist are all deeper).
+  double in_front_of_wrist_m = 0.03;
+  /// A reading lies on the object's fitted face when within base + per_z2·z² of it: three
+  /// times the Kinect's σ = 1.425e-3·z² plus a disparity step (≈ z²/348) and a few mm for a
+  /// cylinder's departure from its parabola. Fingers across the object stand 1.6 cm in front
+  /// of it (their thickness), the palm beside it further back.
+  double surface_tol_base_m = 0.003;
+  double surface_tol_per_z2 = 0.004;
+  /// The fit itself takes a tighter band (the half-resolution means are less noisy than one
+  /// reading), so that finger tips curling back onto the face do not tilt it.
+  double fit_tol_fraction = 0.6;
+  /// What lies this much behind the object's face is not on it: more than its own relief
+  /// (a cylinder of 3.3 cm radius recedes 1 cm within ±2.5 cm of its axis)...
+  double behind_surface_m = 0.012;
+  /// At full resolution single readings are noisier than the half-resolution means.
+  double full_res_tol_factor = 1.5;
+  SurfaceFitSettings surface;
   double min_object_m2 = 0.0008;  ///< Less than 8 cm² beyond the hand is no object.
 
   GripperGeometry gripper;  ///< For graspability and the tracking point (000 Eq. 4–5).
