@@ -55,7 +55,9 @@ QJsonObject groundTruthJson(const SimWorld& world) {
       {"holds_object_id", human.held() ? QJsonValue(human.held()->spec().id) : QJsonValue()},
       {"torso_lean_m", intent.torso_lean_m},
       {"head_yaw_rad", intent.head_yaw_rad},
-      {"fingers_across_grasp_area", intent.fingers_across_grasp_area}};
+      {"fingers_across_grasp_area", intent.fingers_across_grasp_area},
+      {"pointing_at_object_id",
+       intent.pointing ? QJsonValue(intent.point_object_id) : QJsonValue()}};
 
   QJsonArray objects;
   for (const auto& object : world.objects()) {

@@ -377,6 +377,13 @@ void TestWorld::groundTruthSaysWhoTouchesWhom() {
   world.stepFor(0.5);
   const QJsonObject truth = groundTruthJson(world);
   QCOMPARE(truth["human"].toObject()["holds_object_id"].toInt(), world.taskObject().spec().id);
+  QVERIFY(truth["human"].toObject()["pointing_at_object_id"].isNull());
+  {
+    SimWorld pointing(loadScenario("pointing"));
+    pointing.stepFor(2.0);
+    QCOMPARE(groundTruthJson(pointing)["human"].toObject()["pointing_at_object_id"].toInt(),
+             pointing.taskObject().spec().id);
+  }
   bool object_on_table = false;
   for (const QJsonValue& c : truth["contacts"].toArray()) {
     const QString a = c["a"].toString(), b = c["b"].toString();
