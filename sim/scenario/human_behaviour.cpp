@@ -20,7 +20,9 @@ constexpr double kHeadYawRate_radps = 1.5;  // an unhurried head turn
 int pointedObjectId(const Scenario& scenario) {
   const std::string& name =
       scenario.behaviour.point->object.empty() ? scenario.object : scenario.behaviour.point->object;
-  const ObjectSpec* spec = findObject(loadObjectCatalog(), name);
+  // Kept alive while `spec` points into it (a temporary catalogue died under the pointer).
+  const std::vector<ObjectSpec> catalog = loadObjectCatalog();
+  const ObjectSpec* spec = findObject(catalog, name);
   if (spec == nullptr)
     throw ScenarioError(scenario.source_file, "behaviour.point.object",
                         "no object '" + name + "' in the catalogue");

@@ -114,6 +114,18 @@ class TestScenario : public QObject {
       QString::fromStdString((resourceDir() / "scenarios" / "natural-giver.json").string());
 
  private slots:
+  void pointerPointsAtTheScenarioObject() {
+    // Regression (ASan: heap-use-after-free): the pointed object's id was read through a
+    // pointer into a temporary catalogue. The id must be the scenario's object's.
+    const Scenario s = loadScenario("pointing");
+    const std::vector<Sample> samples = run(s, s.seed, 100.0, 2.0);
+    const std::vector<ObjectSpec> catalog = loadObjectCatalog();
+    const ObjectSpec* cube = findObject(catalog, s.object);
+    QVERIFY(cube != nullptr);
+    const int cube_id = cube->id;
+    QVERIFY(at(samples, 2.0).intent.pointing);
+    QCOMPARE(at(samples, 2.0).intent.point_object_id, cube_id);
+  }
   void everyDesignNameHasAFile() {
     const std::vector<std::string> names = scenarioNames();
     QVERIFY(std::is_sorted(names.begin(), names.end()));
