@@ -9,6 +9,8 @@ add_library(handover_vision_wrist STATIC
   object_surface.h
   quadratic_fit.cpp
   quadratic_fit.h
+  silhouette_rows.cpp
+  silhouette_rows.h
   wrist_model_detector.cpp
   wrist_model_detector.h
   wrist_params.h

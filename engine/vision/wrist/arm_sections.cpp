@@ -92,6 +92,12 @@ const ArmAxis& ArmSectionScanner::estimateAxis(const cv::Mat1b& region, const cv
   return axis_;
 }
 
+void ArmSectionScanner::flipAxis() {
+  axis_.dir = -axis_.dir;
+  axis_.normal = -axis_.normal;
+  axis_.s_far_px = -1e9f;
+}
+
 const std::vector<ArmSection>& ArmSectionScanner::scan(const cv::Mat1b& region,
                                                        const cv::Mat1f& depth_m,
                                                        const CameraIntrinsics& K,

@@ -45,6 +45,8 @@ class ArmSectionScanner {
   /// Only pixels inside `bounds` (the region's bounding box) are looked at.
   const ArmAxis& estimateAxis(const cv::Mat1b& region, const cv::Mat1f& depth_m,
                               const CameraIntrinsics& K, const cv::Rect& bounds);
+  /// Turns the axis round (elbow and hand swapped); the next scan covers the whole region.
+  void flipAxis();
   /// Cross-sections every `section_step_px` along the axis, over the whole region, tracking
   /// the run that continues the previous one (the arm, not what lies beside it).
   const std::vector<ArmSection>& scan(const cv::Mat1b& region, const cv::Mat1f& depth_m,

@@ -184,15 +184,24 @@ bool WristModelDetector::findArm() {
     regions_.label(half_, z_near, z_near + p.depth_window_m, kNoJump, kMinRegionPx);
     const DepthComponent* best = nullptr;
     double best_length = 0.0;
-    bool best_border = false;
+    bool best_border = false, best_flipped = false;
     for (const DepthComponent& c : regions_.components()) {
       if (c.areaM2(K2_.fx) < p.min_region_m2)
         continue;
       selectRegion(c);
       scanner_.estimateAxis(region_, half_, K2_, c.bbox);
       const auto& s = scanner_.scan(region_, half_, K2_, p, c.bbox);
-      const int wrist = scanner_.findWrist(p);
-      if (wrist < 0)
+      int wrist = scanner_.findWrist(p);
+      // The hand is held out toward the camera (000 Fig. 5): a run that gets deeper toward its
+      // "wrist" runs from the hand up the forearm (the axis was oriented toward a flat palm
+      // seen edge-on, say), so the arm is scanned the other way round.
+      const bool flipped = wrist >= 0 && !recedesToElbow(wrist);
+      if (flipped) {
+        scanner_.flipAxis();
+        scanner_.scan(region_, half_, K2_, p, c.bbox);
+        wrist = scanner_.findWrist(p);
+      }
+      if (wrist < 0 || !recedesToElbow(wrist))
         continue;
       const double length = sectionLength(s, scanner_.forearmBegin(), wrist, K2_.fx);
       // A region that runs out of the frame is a table or the like rather than a hand held
@@ -204,6 +213,7 @@ bool WristModelDetector::findArm() {
           (best_border == border && length > best_length)) {
         best_length = length;
         best_border = border;
+        best_flipped = flipped;
         best = &c;
       }
     }
@@ -211,12 +221,19 @@ bool WristModelDetector::findArm() {
       continue;
     selectRegion(*best);
     scanner_.estimateAxis(region_, half_, K2_, best->bbox);
+    if (best_flipped)
+      scanner_.flipAxis();
     scanner_.scan(region_, half_, K2_, p, best->bbox);
     wrist_ = scanner_.findWrist(p);
     out_.forearm_length_m = best_length;
     return wrist_ >= 0;
   }
   return false;
+}
+
+bool WristModelDetector::recedesToElbow(int wrist) const {
+  const std::vector<ArmSection>& s = scanner_.sections();
+  return s[wrist].depth_m <= s[scanner_.forearmBegin()].depth_m + params_.max_forearm_approach_m;
 }
 
 void WristModelDetector::collectBeyondWrist() {
@@ -328,6 +345,12 @@ bool WristModelDetector::segmentObject(const CameraIntrinsics& K) {
   }
   if (area_m2 < p.min_object_m2)
     return false;
+  // Too short to be held upright between the fingers: the edge of an empty flat palm (seen
+  // from the side it is 1–2 cm tall) or the wrist's end, not an object.
+  const double w_centre = m.inverseDepth((box.x + 0.5 * box.width - K2_.cx) / K2_.fx,
+                                         (box.y + 0.5 * box.height - K2_.cy) / K2_.fy);
+  if (!(w_centre > 0.0) || box.height / (w_centre * K2_.fy) < p.min_object_height_m)
+    return false;
   for (int v = box.y; v < box.y + box.height; ++v) {
     const int* l = pieces_.labels().ptr<int>(v);
     unsigned char* o = object_half_.ptr<unsigned char>(v);
@@ -377,6 +400,15 @@ void WristModelDetector::paintFullResolution(const CameraIntrinsics& K) {
       o[u] = 255;
       d[u] = w > 0.0 ? static_cast<float>(1.0 / w) : 0.f;
     }
+  }
+  // The sides: a cylinder's receding side off the fitted face, a thumb on it beyond the side.
+  if (object_box_.area() > 0) {
+    const int grow =
+        2 + static_cast<int>(std::ceil(p.silhouette.max_grow_m * K.fx / p.min_range_m));
+    object_box_ = cv::Rect(object_box_.x - grow, object_box_.y, object_box_.width + 2 * grow,
+                           object_box_.height) &
+                  cv::Rect(0, 0, K.width, K.height);
+    silhouette_.refine(out_.object_mask, object_depth_, depth_, object_box_, K, p.silhouette);
   }
   // The hand: the rest beyond the wrist.
   const cv::Rect hand_box =

@@ -23,6 +23,7 @@
 #include "engine/vision/wrist/arm_sections.h"
 #include "engine/vision/wrist/depth_components.h"
 #include "engine/vision/wrist/object_surface.h"
+#include "engine/vision/wrist/silhouette_rows.h"
 #include "engine/vision/wrist/wrist_params.h"
 
 namespace handover::vision {
@@ -55,6 +56,7 @@ class WristModelDetector {
  private:
   void halve(const CameraIntrinsics& K);
   bool findArm();
+  bool recedesToElbow(int wrist) const;
   void selectRegion(const DepthComponent& c);
   void collectBeyondWrist();
   bool segmentObject(const CameraIntrinsics& K);
@@ -84,6 +86,7 @@ class WristModelDetector {
   DepthComponents regions_, pieces_;
   ArmSectionScanner scanner_;
   ObjectSurfaceFitter fitter_;
+  SilhouetteRows silhouette_;
   GraspAreaWorkspace grasp_ws_;
   int wrist_ = -1;
   double wrist_z_ = 0.0;

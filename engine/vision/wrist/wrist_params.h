@@ -5,6 +5,7 @@
 #include "engine/vision/grasp_area.h"
 #include "engine/vision/wrist/depth_components.h"
 #include "engine/vision/wrist/object_surface.h"
+#include "engine/vision/wrist/silhouette_rows.h"
 
 namespace handover::vision {
 
@@ -43,8 +44,14 @@ struct WristParams {
   int a2_median_window = 7;
   /// ...over a run at least this long (m along the arm), bridging single glitches of up to
   /// this many sections. The wrist is the end of the first such run from the elbow side.
-  double min_forearm_run_m = 0.03;
+  /// 2.5 cm: near the wrist the hand hides the forearm's side and its sections narrow below
+  /// forearm_min_width_m, so the visible run can be under 3 cm (a small bottle held at 0.7 m).
+  double min_forearm_run_m = 0.025;
   int max_glitch_sections = 2;
+  /// The forearm's wrist end may lie this much deeper than its elbow end, no more: the hand
+  /// is held out toward the camera, so the forearm recedes toward the elbow (a forearm across
+  /// the view, tilted a little away, stays within it).
+  double max_forearm_approach_m = 0.02;
 
   // --- Beyond the wrist: hand and object (000 Fig. 4b).
   /// What lies this much behind the wrist's depth is more forearm or the body: the hand is
@@ -68,7 +75,11 @@ struct WristParams {
   /// At full resolution single readings are noisier than the half-resolution means.
   double full_res_tol_factor = 1.5;
   SurfaceFitSettings surface;
+  SilhouetteSettings silhouette;  ///< The mask's sides, where Eq. 5's left point is read.
   double min_object_m2 = 0.0008;  ///< Less than 8 cm² beyond the hand is no object.
+  /// ...nor is one less than this tall in the image: the catalogue's flattest object (a soap
+  /// bar) is 3.5 cm thick, an empty palm held out flat shows 1–2 cm of its edge.
+  double min_object_height_m = 0.03;
 
   GripperGeometry gripper;  ///< For graspability and the tracking point (000 Eq. 4–5).
 };

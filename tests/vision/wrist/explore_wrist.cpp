@@ -27,7 +27,10 @@ int main(int argc, char** argv) {
     o.lighting = argv[7];
   test::VisionScene scene(o);
   test::SceneView view;
-  scene.view(test::VisionScene::cameraFacing(scene.taskObjectCentre(), d, shift), view);
+  // PALM=1: aim at the palm (an empty hand held out, e.g. natural-receiver).
+  const Eigen::Vector3d target =
+      std::getenv("PALM") != nullptr ? scene.palmCentre() : scene.taskObjectCentre();
+  scene.view(test::VisionScene::cameraFacing(target, d, shift), view);
   const cv::Mat1f ideal = view.ideal_depth_m;
   for (auto label : {sim::SceneLabel::TaskObject, sim::SceneLabel::Hand, sim::SceneLabel::Forearm,
                      sim::SceneLabel::Body}) {
@@ -82,6 +85,13 @@ int main(int argc, char** argv) {
                 cv::mean(sensed, valid)[0], mz(tb.x, tb.y), mz(tb.x + tb.width, tb.y),
                 mz(tb.x, tb.y + tb.height), mz(tb.x + tb.width, tb.y + tb.height), sm.c[3]);
   }
+  {
+    std::printf("object mask by true label:");
+    for (int l = 0; l < sim::kSceneLabelCount; ++l)
+      std::printf(" %d:%d", l,
+                  cv::countNonZero(r.object_mask & view.maskOf(static_cast<sim::SceneLabel>(l))));
+    std::printf("\n");
+  }
   if (std::getenv("SECTIONS") != nullptr) {
     const auto& ax = det.scanner().axis();
     std::printf("axis origin (%.1f %.1f) dir (%.2f %.2f) wrist %d begin %d\n", ax.origin_px.x,
@@ -112,6 +122,45 @@ int main(int argc, char** argv) {
   cv::circle(vis, cv::Point(int(r.grasp.tracking_px.x), int(r.grasp.tracking_px.y)), 3,
              {0, 255, 255}, -1);
   cv::imwrite("explore.png", vis);
+  // EDGES=1: per 4th row of the found band, leftmost and rightmost column found and true.
+  if (std::getenv("EDGES") != nullptr) {
+    const cv::Rect& band = r.grasp.band_px;
+    auto ends = [](const cv::Mat1b& m, int v) {
+      int a = -1, b = -1;
+      for (int u = 0; u < m.cols; ++u)
+        if (m(v, u)) {
+          a = a < 0 ? u : a;
+          b = u;
+        }
+      return std::pair{a, b};
+    };
+    for (int v = band.y; v < band.y + band.height; v += 4) {
+      const auto [fa, fb] = ends(r.object_mask, v);
+      const auto [ta, tb] = ends(truth, v);
+      std::printf("v%3d found %3d..%3d true %3d..%3d\n", v, fa, fb, ta, tb);
+    }
+  }
+  // ROW=v: one image row across the object: label, mask found (O object, h hand), ideal,
+  // sensed and fitted depth in mm.
+  if (const char* row = std::getenv("ROW"); row != nullptr) {
+    const int v = std::atoi(row);
+    const cv::Rect box = cv::boundingRect(truth | view.maskOf(sim::SceneLabel::Hand));
+    const auto& K = view.frame.intrinsics;
+    for (int u = std::max(0, box.x - 6); u < std::min(K.width, box.x + box.width + 6); ++u) {
+      const int l = view.labels.at<unsigned char>(v, u);
+      const double w = r.object_surface.inverseDepth((u - K.cx) / K.fx, (v - K.cy) / K.fy);
+      std::printf("u%3d %c %c ideal %4d sensed %4d fit %4d\n", u,
+                  l == 3   ? 'O'
+                  : l == 5 ? 'h'
+                  : l == 6 ? 'f'
+                  : l == 8 ? 'b'
+                           : '.',
+                  r.object_mask(v, u) ? 'O' : (r.hand_mask(v, u) ? 'h' : '.'),
+                  int(std::lround(ideal(v, u) * 1000)),
+                  int(std::lround(view.frame.depth_m.at<float>(v, u) * 1000)),
+                  w > 0 ? int(std::lround(1000 / w)) : 0);
+    }
+  }
   // Depth profile of every 4th row of the hand and object, every 2nd column: label letter.
   if (std::getenv("PROFILE") != nullptr) {
     const cv::Rect box = cv::boundingRect(truth | view.maskOf(sim::SceneLabel::Hand));

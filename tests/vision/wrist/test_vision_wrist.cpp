@@ -88,6 +88,7 @@ class TestVisionWrist : public QObject {
   void emptySceneIsLost();
   void glovedAndDarkHeldObjectsAreSegmented();
   void sweepAcrossConditions();
+  void emptyHandIsHandOnly();
 };
 
 void TestVisionWrist::fitOfAHalfCylinderHasTheAnalyticCurvature() {
@@ -208,21 +209,62 @@ void TestVisionWrist::sweepAcrossConditions() {
   add("natural-giver", "purple-box", "normal", std::nullopt, 0.5, {0, 0});
   add("natural-giver", "purple-box", "normal", std::nullopt, 1.2, {0, 0});
   add("natural-giver", "purple-box", "normal", std::nullopt, 0.8, {0.1, 0.05});
+  // Round 3: more objects (boxes, cylinders, small and large), distances, gloves and dark.
+  add("natural-giver", "red-cube", "normal", std::nullopt, 0.7, {0, 0});
+  add("natural-giver", "tea-tin", "normal", std::nullopt, 0.9, {0, 0});
+  add("natural-giver", "wooden-block", "warm", std::nullopt, 0.8, {0, 0});
+  add("natural-giver", "white-pill-bottle", "normal", std::nullopt, 0.7, {0, 0});
+  add("natural-giver", "black-remote", "normal", std::nullopt, 0.8, {0, 0.03});
+  add("natural-giver", "yellow-sponge", "cold", std::nullopt, 1.1, {0, 0});
+  add("gloved-giver", "cyan-cup", "", true, 0.6, {0, 0});
+  add("gloved-giver", "spice-jar", "", true, 1.0, {0, 0});
+  add("dark-giver", "juice-box", "dark", std::nullopt, 1.1, {0, 0});
+  add("dark-giver", "heavy-jar", "dark", true, 0.7, {0.03, 0});
   const Scores s = runCases(cases, true);
   const double iou_median = median(s.object_iou), err_median = median(s.track_err_m);
   qInfo(
       "wrist model over %d frames: object IoU median %.3f, tracking error median %.4f m, "
       "hand found %d/%d, forearm found %d/%d",
       s.frames, iou_median, err_median, s.hand_found, s.frames, s.forearm_found, s.frames);
-  // Targets of the issue: IoU ≥ 0.8 (median), tracking point ≤ 1 cm (median), hand ≥ 95 %.
-  // IoU and hand are asserted at their targets. The tracking point is NOT met yet (round 2
-  // reaches a 1.5 cm median: a cylinder's receding side is cut from the mask, which moves
-  // Eq. 5's left point; the 1.2 m frame finds no object): this bar is what the detector
-  // reaches, so that a regression shows. Lower it to 0.01 m when fixed.
+  // Targets of the issue, all asserted at their values: IoU ≥ 0.8 (median), tracking point
+  // ≤ 1 cm (median, 000 Eq. 5 against measureGraspArea on the true mask and ideal depth),
+  // hand ≥ 95 %. Round 3 measures IoU 0.874, 5.3 mm, 21/22 (the hand bar is met by one
+  // frame: 20/22 would fail it). Still failing frames (counted as 1 m misses): red-cube at
+  // 0.7 m (another object on the table is taken), white-pill-bottle, spice-jar and the
+  // sponge at 1.1 m (the wrist is found too far out: no object beyond it), the 1.2 m purple
+  // box, juice-box in the dark at 1.1 m and the gloved green bottle shifted 5 cm.
+  QVERIFY2(s.frames >= 20, "the sweep must cover at least 20 frames");
   QVERIFY2(s.forearm_found == s.frames, "forearm not found in every frame");
   QVERIFY2(iou_median >= 0.8, qPrintable(QString::number(iou_median)));
-  QVERIFY2(err_median <= 0.016, qPrintable(QString::number(err_median)));
+  QVERIFY2(err_median <= 0.01, qPrintable(QString::number(err_median)));
   QVERIFY2(s.hand_found * 100 >= s.frames * 95, "hand found in fewer than 95 % of frames");
+}
+
+void TestVisionWrist::emptyHandIsHandOnly() {
+  // natural-receiver holds out an empty, flat palm (palm up, seen nearly edge-on): nothing in
+  // it may be reported as an object — neither the palm's edge nor the end of the forearm.
+  test::VisionSceneOptions o;
+  o.scenario = "natural-receiver";
+  test::VisionScene scene(o);
+  WristModelDetector detector;
+  test::SceneView view;
+  int hand_only = 0, frames = 0;
+  for (const double d : {0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2}) {
+    scene.view(test::VisionScene::cameraFacing(scene.palmCentre(), d), view);
+    QVERIFY2(cv::countNonZero(view.maskOf(sim::SceneLabel::Hand)) > 0, "palm not in view");
+    const WristDetection& r = detector.detect(view.frame);
+    qInfo("empty hand at %.2f m: %s %s", d, std::string(statusName(r.packet.status)).c_str(),
+          r.reason.c_str());
+    QVERIFY2(r.packet.status != VisionStatus::ObjectSegmented,
+             qPrintable(QString("object reported in an empty hand at %1 m").arg(d)));
+    QCOMPARE(cv::countNonZero(r.object_mask), 0);
+    hand_only += r.packet.status == VisionStatus::HandOnly;
+    ++frames;
+  }
+  // Measured: HandOnly at 6 of the 8 distances. At 0.5 m the foreshortened forearm is not
+  // found, at 0.9 m the wrist is placed at the palm's far edge with nothing beyond it: both
+  // Lost — no object either, but the hand itself is missed (asserted as measured, not 8/8).
+  QVERIFY2(hand_only >= 6, qPrintable(QString("HandOnly %1/%2").arg(hand_only).arg(frames)));
 }
 
 QTEST_GUILESS_MAIN(TestVisionWrist)
