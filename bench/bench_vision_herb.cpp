@@ -14,7 +14,7 @@
 #include "engine/vision/herb/handoff_intent.h"
 #include "engine/vision/herb/held_object_box.h"
 #include "engine/vision/herb/held_object_classifier.h"
-#include "sim/resources.h"
+#include "engine/resources.h"
 #include "sim/world/sim_skeleton.h"
 #include "tests/vision/common/vision_scene.h"
 
@@ -43,7 +43,7 @@ int main() {
   constexpr double kFramePeriodMs = 1000.0 / 30.0;
   std::printf("%-34s %10s %14s\n", "stage (640x480, one core)", "median ms", "of 33.3 ms");
   const HeldObjectClassifier classifier =
-      HeldObjectClassifier::load(sim::resourceDir() / "vision" / "held_object_svm.yml.gz");
+      HeldObjectClassifier::load(resourceDir() / "vision" / "held_object_svm.yml.gz");
   for (const char* scenario : {"natural-giver", "natural-receiver"}) {
     test::VisionSceneOptions o;
     o.scenario = scenario;

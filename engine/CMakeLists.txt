@@ -1,6 +1,8 @@
 # The embedded engine: no widgets. The robot seam's value types and vision (issue 3) so far;
 # control, safety and task phases land here in their own issues.
 add_library(handover_engine
+  resources.cpp
+  resources.h
   robot/camera_intrinsics.cpp
   robot/camera_intrinsics.h
   robot/depth_io.cpp

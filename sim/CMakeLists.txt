@@ -1,6 +1,6 @@
 # The Bullet world: arm, gripper, wrist F/T, scene, objects, human and behaviours, RGB-D cameras.
 # One library; each sub-folder adds its own sources so the parts stay self-contained.
-add_library(handover_sim resources.cpp resources.h render/draw_item.h)
+add_library(handover_sim render/draw_item.h)
 target_include_directories(handover_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handover_sim
   PUBLIC handover_engine Qt6::Core Eigen3::Eigen PkgConfig::BULLET

@@ -126,16 +126,16 @@ objects:
    -
       id: 17
       name: spice-jar
-      face: side
-      image: "images/17-spice-jar-side.png"
-      width_m: 4.3301270189221933e-02
+      face: label
+      image: "images/17-spice-jar-label.png"
+      width_m: 1.5707963267948966e-01
       height_m: 1.0000000000000001e-01
-      features: 162
+      features: 1548
    -
       id: 18
       name: tea-tin
-      face: side
-      image: "images/18-tea-tin-side.png"
-      width_m: 6.4951905283832892e-02
+      face: label
+      image: "images/18-tea-tin-label.png"
+      width_m: 2.3561944901923448e-01
       height_m: 1.2000000000000000e-01
-      features: 181
+      features: 1332

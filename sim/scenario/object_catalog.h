@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/resources.h"
+#include "engine/resources.h"
 #include "sim/scenario/scenario_error.h"
 
 namespace handover::sim {

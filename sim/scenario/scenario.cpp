@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "sim/resources.h"
+#include "engine/resources.h"
 #include "sim/scenario/behaviour_json.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/strict_json.h"

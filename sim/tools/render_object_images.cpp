@@ -7,9 +7,9 @@
 // Writes <id>-<name>-<face>.png and images.yml (id, name, face, file, width_m, height_m,
 // radius_m). A box gives three images, its top, end (object −x, the face turned toward the
 // robot) and side (−y), each rectified exactly (the four corners are known); the opposite faces
-// wear the same print. An upright cylinder's caps are plain, so it gets its label instead: the
-// front ±60° of the side, unrolled as a plane (an approximation: the side is curved; radius_m
-// tells the detector so).
+// wear the same print. An upright cylinder's caps are plain, so it gets its label instead: its
+// whole side unwrapped, which is the texture itself as the renderer samples it (face "label",
+// radius_m and margin_px: see ObjectDatabase::addCylinderLabel); the detector solves PnP on it.
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -23,7 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/resources.h"
+#include "engine/resources.h"
+#include "sim/render/renderer.h"
+#include "sim/render/textures.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/sim_world.h"
@@ -35,12 +37,14 @@ using namespace handover::sim;
 
 constexpr double kImagePxPerM = 2400.0;  // 0.42 mm per pixel: a 6.5 cm face is 156 px.
 constexpr double kFillFraction = 0.8;    // The face fills this much of the render's height.
-constexpr double kSideHalfAngle = std::numbers::pi / 3.0;  // ±60° of a cylinder's side.
+constexpr int kLabelRows = 384;     // Unwrapped label height: the texture's 512 rows, resampled
+constexpr int kLabelMarginPx = 48;  // Seam wrap repeated on each side of the unwrapped label.
 
 struct FaceImage {
   std::string face;
   cv::Mat bgr;
   double width_m = 0.0, height_m = 0.0;
+  int margin_px = 0;
 };
 
 /// Optical camera at `eye` whose image x is `right` and image y is `down` (orthonormal).
@@ -98,32 +102,34 @@ FaceImage boxFace(SimWorld& world, const ObjectSpec& spec, const std::string& na
   return {name, rectify(frame, corners, w, h), w, h};
 }
 
-/// Cylinder side as the robot sees it (from the object's −x), its front ±60° unrolled.
-FaceImage cylinderSide(SimWorld& world, const ObjectSpec& spec) {
-  const Eigen::Isometry3d T = world.taskObject().T_world_object();
-  const double r = spec.size_m.x() / 2, hz = spec.size_m.z() / 2;
-  const Eigen::Vector3d toward_robot = T.linear() * -Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d right = T.linear() * -Eigen::Vector3d::UnitY();  // seen from −x
-  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
-  const double distance = 525.0 * spec.size_m.z() / (kFillFraction * 480.0) + r;
-  RgbdFrame frame;
-  world.renderFrom(cameraWithAxes(T.translation() + distance * toward_robot, right, down), frame);
-  const double s = r * std::sin(kSideHalfAngle), c = r * std::cos(kSideHalfAngle);
-  const Eigen::Vector3d front = T.translation() + c * toward_robot;
-  const std::vector<Eigen::Vector3d> corners = {front - s * right + hz * Eigen::Vector3d::UnitZ(),
-                                                front + s * right + hz * Eigen::Vector3d::UnitZ(),
-                                                front + s * right - hz * Eigen::Vector3d::UnitZ(),
-                                                front - s * right - hz * Eigen::Vector3d::UnitZ()};
-  // The chord is 2s wide on the image; the label's arc length (what the texture spans) is
-  // longer, but the camera sees the chord, so the chord is the metric width.
-  return {"side", rectify(frame, corners, 2 * s, spec.size_m.z()), 2 * s, spec.size_m.z()};
+/// A cylinder's side unwrapped: the texture as the renderer holds it (makePatternTexture
+/// resampled to Renderer::kTextureSize², sim/world/sim_world.cpp) mapped to s = 0.5 + θ/2π
+/// across and t (0 at the top) down (sim/render/unit_meshes.cpp), resized to square metric
+/// pixels (the circumference 2πr across, the height down) so that SIFT sees the print with the
+/// aspect it has on the object, with kLabelMarginPx columns of the wrap on each side.
+FaceImage cylinderLabel(const ObjectSpec& spec) {
+  const cv::Mat pattern = makePatternTexture(spec.texture_seed);
+  cv::Mat texture;
+  const int n = Renderer::kTextureSize;
+  const bool shrink = pattern.cols > n || pattern.rows > n;
+  cv::resize(pattern, texture, {n, n}, 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+  const double r = spec.size_m.x() / 2, h = spec.size_m.z();
+  const double circumference = 2 * std::numbers::pi * r;
+  const int cols = static_cast<int>(std::lround(kLabelRows * circumference / h));
+  cv::Mat label;
+  cv::resize(texture, label, {cols, kLabelRows}, 0, 0, cv::INTER_LINEAR);
+  cv::Mat wrapped;
+  cv::hconcat(std::vector<cv::Mat>{label.colRange(cols - kLabelMarginPx, cols), label,
+                                   label.colRange(0, kLabelMarginPx)},
+              wrapped);
+  return {"label", wrapped, circumference, h, kLabelMarginPx};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    std::filesystem::path out = resourceDir() / "object_db" / "images";
+    std::filesystem::path out = handover::resourceDir() / "object_db" / "images";
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       if (arg == "--out" && i + 1 < argc) {
@@ -166,7 +172,7 @@ int main(int argc, char** argv) {
         faces.push_back(
             boxFace(world, spec, "side", -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()));
       } else {
-        faces.push_back(cylinderSide(world, spec));
+        faces.push_back(cylinderLabel(spec));
         radius_m = spec.size_m.x() / 2;
       }
       for (const FaceImage& face : faces) {
@@ -176,8 +182,10 @@ int main(int argc, char** argv) {
           throw std::runtime_error("cannot write " + (out / file).string());
         index << "{"
               << "id" << spec.id << "name" << spec.name << "face" << face.face << "file" << file
-              << "width_m" << face.width_m << "height_m" << face.height_m << "radius_m" << radius_m
-              << "}";
+              << "width_m" << face.width_m << "height_m" << face.height_m << "radius_m" << radius_m;
+        if (face.margin_px > 0)
+          index << "margin_px" << face.margin_px;
+        index << "}";
         std::cout << file << " " << face.bgr.cols << "x" << face.bgr.rows << " px, "
                   << face.width_m * 1000 << " x " << face.height_m * 1000 << " mm\n";
       }

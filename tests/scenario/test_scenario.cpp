@@ -10,7 +10,7 @@
 #include <functional>
 #include <set>
 
-#include "sim/resources.h"
+#include "engine/resources.h"
 #include "sim/scenario/human_behaviour.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/scenario.h"
@@ -110,8 +110,8 @@ class TestScenario : public QObject {
   Q_OBJECT
 
  private:
-  QString base_path_ =
-      QString::fromStdString((resourceDir() / "scenarios" / "natural-giver.json").string());
+  QString base_path_ = QString::fromStdString(
+      (handover::resourceDir() / "scenarios" / "natural-giver.json").string());
 
  private slots:
   void pointerPointsAtTheScenarioObject() {

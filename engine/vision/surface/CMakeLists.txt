@@ -2,15 +2,15 @@
 # SIFT features in the object database and tracked while the arm approaches.
 add_library(handover_vision_surface STATIC
   candidate_regions.cpp candidate_regions.h
+  cylinder_pose.cpp cylinder_pose.h
   edge_refine.cpp edge_refine.h
   object_database.cpp object_database.h
   quad_checks.cpp quad_checks.h
-  resource_dir.cpp resource_dir.h
   sift_features.cpp sift_features.h
   surface_detection.h
   surface_object_detector.cpp surface_object_detector.h
   surface_params.h
 )
-target_link_libraries(handover_vision_surface PUBLIC handover_engine opencv_flann opencv_video)
+target_link_libraries(handover_vision_surface PUBLIC handover_engine opencv_flann opencv_video opencv_calib3d)
 
 add_subdirectory(tools)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -138,12 +140,41 @@ void ObjectDatabase::addImage(int id, const std::string& name, const std::string
   view.radius_m = radius_m;
   cv::Mat gray;
   toDetectionGray(bgr, gray);
+  extractFeatures(gray, mask, view);
+  if (static_cast<int>(view.keypoints_px.size()) < kMinFeatures)
+    throw std::invalid_argument(
+        "image of '" + name + "' has only " + std::to_string(view.keypoints_px.size()) +
+        " SIFT features (needs " + std::to_string(kMinFeatures) + "): too little texture");
+  if (mask.empty()) {
+    const auto c = view.imageCorners();
+    view.outline_px.assign(c.begin(), c.end());
+    view.centre_px = {bgr.cols / 2.0f, bgr.rows / 2.0f};
+  } else {
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    const auto largest = std::max_element(
+        contours.begin(), contours.end(),
+        [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
+    std::vector<cv::Point> poly;
+    cv::approxPolyDP(*largest, poly, 2.0, true);
+    for (const cv::Point& p : poly)
+      view.outline_px.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    const cv::Moments m = cv::moments(mask, true);
+    view.centre_px = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
+  }
+  ObjectEntry& entry = entryFor(id, name);
+  entry.views.push_back(std::move(view));
+  buildIndex(entry);
+}
+
+void ObjectDatabase::extractFeatures(const cv::Mat& gray, const cv::Mat& mask, ObjectView& view,
+                                     std::span<const double> scales) {
   // Features at several scales of the image: an object seen from 0.4–0.8 m is often a third
   // of its database image's size, and a small face's fine print only survives as the coarse
   // blobs a downscaled image shows (SIFT's own pyramid starts from the full-size image).
   const cv::Ptr<cv::SIFT> sift = makeSift(SiftParams{}, kMaxFeaturesPerImage);
   std::vector<cv::Mat> blocks;
-  for (const double scale : kDatabaseScales) {
+  for (const double scale : scales) {
     cv::Mat g = gray, m = mask;
     if (scale != 1.0) {
       const cv::Size size(static_cast<int>(std::lround(gray.cols * scale)),
@@ -162,28 +193,58 @@ void ObjectDatabase::addImage(int id, const std::string& name, const std::string
     if (!descriptors.empty())
       blocks.push_back(descriptors);
   }
-  if (static_cast<int>(view.keypoints_px.size()) < kMinFeatures)
-    throw std::invalid_argument(
-        "image of '" + name + "' has only " + std::to_string(view.keypoints_px.size()) +
-        " SIFT features (needs " + std::to_string(kMinFeatures) + "): too little texture");
-  cv::vconcat(blocks, view.descriptors);
-  if (mask.empty()) {
-    const auto c = view.imageCorners();
-    view.outline_px.assign(c.begin(), c.end());
-    view.centre_px = {bgr.cols / 2.0f, bgr.rows / 2.0f};
-  } else {
-    std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    const auto largest = std::max_element(
-        contours.begin(), contours.end(),
-        [](const auto& a, const auto& b) { return cv::contourArea(a) < cv::contourArea(b); });
-    std::vector<cv::Point> poly;
-    cv::approxPolyDP(*largest, poly, 2.0, true);
-    for (const cv::Point& p : poly)
-      view.outline_px.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
-    const cv::Moments m = cv::moments(mask, true);
-    view.centre_px = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
+  view.descriptors.release();
+  if (!blocks.empty())
+    cv::vconcat(blocks, view.descriptors);
+}
+
+void ObjectDatabase::addCylinderLabel(int id, const std::string& name, const cv::Mat& bgr,
+                                      double radius_m, double height_m, int margin_px,
+                                      const std::string& image_file) {
+  if (bgr.empty())
+    throw std::invalid_argument("label of '" + name + "' is empty");
+  if (!(radius_m > 0.0) || !(height_m > 0.0))
+    throw std::invalid_argument("label of '" + name + "' needs a radius and a height > 0");
+  const int label_cols = bgr.cols - 2 * margin_px;
+  if (margin_px < 0 || label_cols < 16)
+    throw std::invalid_argument("label of '" + name + "': margin " + std::to_string(margin_px) +
+                                " px leaves no label in " + std::to_string(bgr.cols) + " columns");
+  ObjectView all;
+  cv::Mat gray;
+  toDetectionGray(bgr, gray);
+  extractFeatures(gray, {}, all, kLabelScales);
+  ObjectView view;
+  view.face = "label";
+  view.image_file = image_file;
+  view.image_size = bgr.size();
+  view.width_m = 2.0 * std::numbers::pi * radius_m;
+  view.height_m = height_m;
+  view.radius_m = radius_m;
+  // Unwrapped geometry: column x ↦ s = (x − margin)/label_cols, θ = 2π(s − 0.5); row y ↦
+  // t = y/rows (sim/render/unit_meshes.cpp makeCylinder).
+  std::vector<int> keep;
+  for (std::size_t i = 0; i < all.keypoints_px.size(); ++i) {
+    const cv::Point2f p = all.keypoints_px[i];
+    if (p.x < margin_px || p.x >= bgr.cols - margin_px)
+      continue;  // its twin lies inside the label
+    const double s = (p.x - margin_px) / label_cols, t = p.y / bgr.rows;
+    const double theta = 2.0 * std::numbers::pi * (s - 0.5);
+    keep.push_back(static_cast<int>(i));
+    view.keypoints_px.push_back(p);
+    view.points_object_m.emplace_back(static_cast<float>(radius_m * std::cos(theta)),
+                                      static_cast<float>(radius_m * std::sin(theta)),
+                                      static_cast<float>(height_m * (0.5 - t)));
   }
+  if (static_cast<int>(keep.size()) < kMinFeatures)
+    throw std::invalid_argument("label of '" + name + "' has only " + std::to_string(keep.size()) +
+                                " SIFT features: too little texture");
+  view.descriptors.create(static_cast<int>(keep.size()), all.descriptors.cols, CV_32F);
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    all.descriptors.row(keep[i]).copyTo(view.descriptors.row(static_cast<int>(i)));
+  const float m = static_cast<float>(margin_px), w = static_cast<float>(bgr.cols - margin_px),
+              h = static_cast<float>(bgr.rows);
+  view.outline_px = {{m, 0}, {w, 0}, {w, h}, {m, h}};
+  view.centre_px = {0.5f * (m + w), 0.5f * h};  // θ = 0 at mid-height: the object's +x
   ObjectEntry& entry = entryFor(id, name);
   entry.views.push_back(std::move(view));
   buildIndex(entry);
@@ -264,7 +325,12 @@ void ObjectDatabase::save(const std::filesystem::path& dir) const {
            << "height_px" << v.image_size.height << "width_m" << v.width_m << "height_m"
            << v.height_m << "radius_m" << v.radius_m << "centre_px" << v.centre_px << "outline_px"
            << pointsToMat(v.outline_px) << "keypoints_px" << pointsToMat(v.keypoints_px)
-           << "descriptors" << desc8 << "}";
+           << "descriptors" << desc8;
+        if (v.hasObjectPoints())
+          fs << "points_object_m"
+             << cv::Mat(static_cast<int>(v.points_object_m.size()), 3, CV_32F,
+                        const_cast<cv::Point3f*>(v.points_object_m.data()));
+        fs << "}";
       }
       fs << "]"
          << "}";
@@ -338,6 +404,15 @@ ObjectDatabase ObjectDatabase::load(const std::filesystem::path& dir) {
         if (v.outline_px.size() < 3)
           throw std::runtime_error(at + ".outline_px needs 3 points or more");
         desc8.convertTo(v.descriptors, CV_32F);
+        if (!vn["points_object_m"].empty()) {
+          cv::Mat points;
+          vn["points_object_m"] >> points;
+          if (points.cols != 3 || points.type() != CV_32F || points.rows != desc8.rows)
+            throw std::runtime_error(at + ".points_object_m must be N×3 float, N = keypoints");
+          for (int i = 0; i < points.rows; ++i)
+            v.points_object_m.emplace_back(points.at<float>(i, 0), points.at<float>(i, 1),
+                                           points.at<float>(i, 2));
+        }
         entry.views.push_back(std::move(v));
       }
       buildIndex(entry);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/flann.hpp>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,16 +29,21 @@ struct ObjectView {
   cv::Size image_size;     ///< Pixels of the image the features were computed from.
   double width_m = 0.0;    ///< Metric extent along image x; 0 when unknown (a mere photograph).
   double height_m = 0.0;   ///< Along image y.
-  /// > 0: the image is an upright cylinder's label (its front chord, unrolled as a plane) of
-  /// this radius; the detector then reports the cylinder's axis, not the label's surface.
+  /// > 0: the image is an upright cylinder's label of this radius; the detector then reports
+  /// the cylinder's axis, not the label's surface. With points_object_m the label is the whole
+  /// unwrapped side (see addCylinderLabel); without, an old-style flat chord image.
   double radius_m = 0.0;
   cv::Point2f centre_px;                ///< The point whose 3D position the detector reports.
   std::vector<cv::Point2f> outline_px;  ///< Closed polygon of the object in the image.
   std::vector<cv::Point2f> keypoints_px;
   cv::Mat descriptors;  ///< CV_32F, one 128-float SIFT row per keypoint.
-  cv::Mat image;        ///< Kept for views taught at run time, so save() can write them.
+  /// Per keypoint its 3D point in the object's frame (m), for views of a curved surface that a
+  /// homography cannot map (a cylinder's label): the detector then solves PnP. Empty: planar.
+  std::vector<cv::Point3f> points_object_m;
+  cv::Mat image;  ///< Kept for views taught at run time, so save() can write them.
 
   bool hasMetricSize() const { return width_m > 0.0 && height_m > 0.0; }
+  bool hasObjectPoints() const { return !points_object_m.empty(); }
   /// Corners of the image rectangle (TL, TR, BR, BL): what the detector maps into the frame.
   std::array<cv::Point2f, 4> imageCorners() const;
 };
@@ -62,6 +68,9 @@ class ObjectDatabase {
   static constexpr int kMaxFeaturesPerImage = 1000;  ///< Per scale.
   /// Scales of each image its features are computed at (see addImage).
   static constexpr double kDatabaseScales[] = {1.0, 0.6, 0.36};
+  /// A cylinder's label image is its whole circumference, of which a view shows a third at
+  /// 0.45–0.8 m: 4–6× smaller than the unwrapped image, so its features come from smaller copies.
+  static constexpr double kLabelScales[] = {1.0, 0.6, 0.36, 0.22};
 
   /// Reads dir/object_db.yml.gz. Throws std::runtime_error naming the file and what is wrong
   /// (missing, unreadable, a field absent or inconsistent).
@@ -77,6 +86,16 @@ class ObjectDatabase {
   void addImage(int id, const std::string& name, const std::string& face, const cv::Mat& bgr,
                 double width_m, double height_m, const cv::Mat& mask = {},
                 const std::string& image_file = {}, double radius_m = 0.0);
+  /// Adds an upright cylinder's label (face "label"): `bgr` is its side unwrapped as the
+  /// renderer maps it (sim/render/unit_meshes.cpp): columns [margin_px, cols − margin_px) span
+  /// longitude θ = −π … π about the object's z (s = 0.5 + θ/2π: the centre column faces the
+  /// object's +x), row 0 is the top (z = +h/2), the last row the bottom; the margins repeat the
+  /// opposite end (the seam's wrap) so that features on the seam are found. Features whose
+  /// centre lies in a margin are dropped (their twins inside are kept); every kept feature gets
+  /// its 3D point P = (r cos θ, r sin θ, h/2 − t h). width_m is then the circumference 2πr.
+  /// Throws std::invalid_argument on a bad size or too few features.
+  void addCylinderLabel(int id, const std::string& name, const cv::Mat& bgr, double radius_m,
+                        double height_m, int margin_px, const std::string& image_file = {});
   /// Teaches an object from a captured RGB-D view: the operator shows it, `mask` (CV_8UC1,
   /// 255 = object) says where it is; its metric size comes from the median depth in the mask
   /// (none when the frame has no depth there). Throws std::invalid_argument naming the problem.
@@ -95,6 +114,9 @@ class ObjectDatabase {
  private:
   ObjectEntry& entryFor(int id, const std::string& name);
   static void buildIndex(ObjectEntry& entry);
+  /// SIFT of `gray` inside `mask` at kDatabaseScales, keypoints in full-size pixels.
+  static void extractFeatures(const cv::Mat& gray, const cv::Mat& mask, ObjectView& view,
+                              std::span<const double> scales = kDatabaseScales);
 
   std::vector<ObjectEntry> entries_;
 };

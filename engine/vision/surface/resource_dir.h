@@ -1,15 +1,15 @@
 #pragma once
-// Where the engine finds shipped data: the same rule as the simulator's (sim/resources.h),
-// restated here because the engine must not depend on sim/.
+// Where the surface detector's shipped object database lives.
 
 #include <filesystem>
 
+#include "engine/resources.h"
+
 namespace handover::vision {
 
-/// $HANDOVER_RESOURCES if set, else the compiled-in source tree's resources/.
-std::filesystem::path resourceDir();
-
-/// The surface detector's object database: resourceDir()/object_db.
-std::filesystem::path defaultObjectDbDir();
+/// resourceDir()/object_db.
+inline std::filesystem::path defaultObjectDbDir() {
+  return resourceDir() / "object_db";
+}
 
 }  // namespace handover::vision

@@ -16,7 +16,9 @@ struct SurfaceDetection : DetectionBase {
   std::string object_name;
   std::string face;  ///< Which database view matched ("top", "side", …).
   /// The matched view's image rectangle in the frame (TL, TR, BR, BL of the database image),
-  /// refined along straight edges (Canny + PPHT) where the frame shows them.
+  /// refined along straight edges (Canny + PPHT) where the frame shows them. For a cylinder's
+  /// label (posed by PnP): the side's silhouette box, the top and bottom rims' points at ±r
+  /// across the line of sight (TL, TR, BR, BL as seen).
   std::array<cv::Point2f, 4> corners_px{};
   cv::Mat1b mask;  ///< 255 on the visible object (its outline, minus nearer occluders).
   /// Centre of the matched face (for a top view: of the top face) from depth, camera frame, m
@@ -29,13 +31,16 @@ struct SurfaceDetection : DetectionBase {
   /// horizontal: from the face's normal (depth); a top face's: from its outline's x-sides laid
   /// onto the face's plane; without depth: from the homography alone. With T_world_camera = I
   /// (a photograph) this is the yaw about the optical axis. Boxes wear the same print on
-  /// opposite faces, so a box's θz is meaningful modulo π.
+  /// opposite faces, so a box's θz is meaningful modulo π. A cylinder's label (on_axis): the
+  /// yaw of the object's +x (where the label's centre column faces), modulo 2π.
   double theta_z_rad = 0.0;
   /// For a cylinder's label (database view with radius_m > 0): p_camera_centre is on the axis,
-  /// at the label's mid-height, not on the label's surface.
+  /// at the label's mid-height (the object's origin), not on the label's surface.
   bool on_axis = false;
-  bool tracking = false;  ///< True when this frame was tracked (KLT), false after a SIFT search.
-  int inliers = 0;        ///< RANSAC inliers of the homography (matches or tracked points).
+  /// True when this frame was tracked (KLT; a label: re-found near its last pose), false after a
+  /// first or fallback SIFT search.
+  bool tracking = false;
+  int inliers = 0;  ///< RANSAC inliers of the homography (matches or tracked points) or PnP.
 };
 
 }  // namespace handover::vision

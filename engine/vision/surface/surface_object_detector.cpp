@@ -89,6 +89,7 @@ void SurfaceObjectDetector::setTarget(std::string_view id_or_name) {
       first_box_face_ = static_cast<int>(v);
   match_db_.resize(entry->views.size());
   match_frame_.resize(entry->views.size());
+  match_object_.resize(entry->views.size());
 }
 
 void SurfaceObjectDetector::reset() {
@@ -141,7 +142,12 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
   toDetectionGray(frame.bgr, gray_);
 
   bool ok = false;
-  if (locked_) {
+  if (locked_ && lockedOnLabel()) {
+    // A label: re-run the PnP search around the last silhouette (no KLT on a curved label).
+    rois_.assign(1, searchRegion());
+    ok = search(frame, rois_);
+    result_.tracking = ok;
+  } else if (locked_) {
     ok = track() && finish(frame);
     if (ok && ++frames_since_verify_ >= params_.verify_every_frames) {
       // Re-anchor on SIFT near the object: KLT drifts slowly; keep the track if SIFT fails.
@@ -175,6 +181,10 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
   }
   if (!ok) {
     fail(VisionStatus::Lost, why_);
+    return result_;
+  }
+  if (lockedOnLabel()) {
+    locked_ = true;
     return result_;
   }
   if (!result_.tracking || reseed_) {
@@ -226,6 +236,7 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
   for (std::size_t v = 0; v < match_db_.size(); ++v) {
     match_db_[v].clear();
     match_frame_[v].clear();
+    match_object_[v].clear();
   }
   const float ratio2 = static_cast<float>(params_.ratio_test * params_.ratio_test);
   for (int i = 0; i < rows; ++i) {
@@ -265,6 +276,8 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
     }
     match_db_[pool].push_back(p);
     match_frame_[pool].push_back(keypoints_[static_cast<std::size_t>(i)].pt);
+    if (from.hasObjectPoints())
+      match_object_[pool].push_back(from.points_object_m[f]);
   }
   candidates_.clear();
   int most_matches = 0;
@@ -274,6 +287,20 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
     most_matches = std::max(most_matches, n);
     if (n < params_.min_matches)
       continue;
+    const ObjectView& view = target_->views[v];
+    if (view.hasObjectPoints()) {
+      Candidate c;
+      c.view = static_cast<int>(v);
+      std::string why;
+      if (solveCylinderPose(match_object_[v], match_frame_[v], frame.intrinsics, R_world_camera_,
+                            params_.cylinder, cylinder_ws_, c.pose, why)) {
+        c.inliers = c.pose.inliers;
+        candidates_.push_back(c);
+      } else {
+        best_why = why;
+      }
+      continue;
+    }
     const cv::Mat H = cv::findHomography(match_db_[v], match_frame_[v], cv::RANSAC,
                                          params_.ransac_px, inlier_mask_, 2000, 0.995);
     if (H.empty())
@@ -288,7 +315,7 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
       best_why = why;
       continue;
     }
-    candidates_.push_back({static_cast<int>(v), inliers, Hx});
+    candidates_.push_back({static_cast<int>(v), inliers, Hx, CylinderPose{}});
   }
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.inliers > b.inliers; });
@@ -296,6 +323,7 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
       std::min(candidates_.size(), static_cast<std::size_t>(std::max(1, params_.max_candidates)));
   for (std::size_t k = 0; k < tries; ++k) {
     H_ = candidates_[k].H;
+    pose_ = candidates_[k].pose;
     view_ = candidates_[k].view;
     result_.inliers = candidates_[k].inliers;
     result_.tracking = false;
@@ -439,8 +467,40 @@ bool SurfaceObjectDetector::facePlane(const CameraIntrinsics& K, Eigen::Vector3d
   return true;
 }
 
+bool SurfaceObjectDetector::lockedOnLabel() const {
+  return target_ != nullptr && view_ >= 0 && view_ < static_cast<int>(target_->views.size()) &&
+         target_->views[static_cast<std::size_t>(view_)].hasObjectPoints();
+}
+
+bool SurfaceObjectDetector::finishLabel(const RgbdFrame& frame, const ObjectView& view) {
+  const CameraIntrinsics& K = frame.intrinsics;
+  const CylinderShape shape{view.radius_m, view.height_m};
+  result_.face = view.face;
+  result_.packet.status = VisionStatus::ObjectOnSurface;
+  // Depth must agree with the posed surface (rejects false poses) and pins its range.
+  if (has_depth_ &&
+      !checkCylinderOnDepth(depth_, K, shape, params_.cylinder, cylinder_ws_, pose_, why_)) {
+    why_ = "'" + target_->name + "' " + why_;
+    return false;
+  }
+  cylinderSilhouette(depth_, has_depth_, K, shape, pose_.T_camera_object, params_.occluder_margin_m,
+                     result_.mask, result_.corners_px);
+  // θz: the object's +x (the label's centre, s = 0.5) turned into the world, about world z.
+  const Eigen::Vector3d x_world = R_world_camera_ * pose_.T_camera_object.linear().col(0);
+  result_.theta_z_rad = std::atan2(x_world.y(), x_world.x());
+  result_.p_camera_centre = pose_.T_camera_object.translation();
+  result_.packet.p_camera_target = result_.p_camera_centre;
+  result_.on_axis = true;
+  result_.has_position = true;
+  if (!has_depth_ || !pose_.depth_checked)
+    result_.reason = "position from PnP on the label alone (no depth on it)";
+  return true;
+}
+
 bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
   const ObjectView& view = target_->views[static_cast<std::size_t>(view_)];
+  if (view.hasObjectPoints())
+    return finishLabel(frame, view);
   const CameraIntrinsics& K = frame.intrinsics;
   result_.face = view.face;
   result_.on_axis = false;

@@ -6,6 +6,9 @@
 // of searching the whole frame again, and falls back to SIFT, first near the object, then
 // everywhere, when tracking degrades. A first search runs SIFT only where depth shows something
 // standing on the table (candidate_regions.h), the whole frame only when that finds nothing.
+// A cylinder's label (a database view with 3D points) is posed by PnP instead of a homography
+// (cylinder_pose.h); it is not tracked by KLT (a homography does not hold on a curved label):
+// after a lock each frame re-runs the PnP search in a region around the last silhouette.
 
 #include <Eigen/Core>
 #include <memory>
@@ -17,6 +20,7 @@
 
 #include "engine/robot/rgbd_frame.h"
 #include "engine/vision/surface/candidate_regions.h"
+#include "engine/vision/surface/cylinder_pose.h"
 #include "engine/vision/surface/edge_refine.h"
 #include "engine/vision/surface/object_database.h"
 #include "engine/vision/surface/surface_detection.h"
@@ -48,6 +52,7 @@ class SurfaceObjectDetector {
     int view = -1;
     int inliers = 0;
     cv::Matx33d H;
+    CylinderPose pose;  ///< For a label view (PnP) instead of H.
   };
   /// SIFT in `rois` (frame pixels), matched against the target's views; the plausible
   /// homographies are tried against depth (finish) best first. True when one passed.
@@ -55,6 +60,9 @@ class SurfaceObjectDetector {
   bool track();
   void seedTracks();
   bool finish(const RgbdFrame& frame);
+  /// finish() for a cylinder's label: checks pose_ on depth, fills the result from it.
+  bool finishLabel(const RgbdFrame& frame, const ObjectView& view);
+  bool lockedOnLabel() const;
   void fail(VisionStatus status, std::string reason);
   cv::Rect searchRegion() const;
   /// The face's plane n·p = d in the camera frame, n from the homography refined on depth.
@@ -93,6 +101,9 @@ class SurfaceObjectDetector {
   std::vector<cv::KeyPoint> keypoints_, roi_keypoints_;
   cv::Mat descriptors_, roi_descriptors_, knn_indices_, knn_dists_;
   std::vector<std::vector<cv::Point2f>> match_db_, match_frame_;
+  std::vector<std::vector<cv::Point3f>> match_object_;  ///< Label views: the matches' 3D points.
+  CylinderPoseWorkspace cylinder_ws_;
+  CylinderPose pose_;  ///< The label's pose (camera ← object) when view_ is a label.
   cv::Mat inlier_mask_;
 
   // KLT tracking buffers.

@@ -3,6 +3,7 @@
 // simulator's views and OpenCV's box_in_scene.png need, measured in tests/vision/surface.
 
 #include "engine/vision/surface/candidate_regions.h"
+#include "engine/vision/surface/cylinder_pose.h"
 #include "engine/vision/surface/sift_features.h"
 
 namespace handover::vision {
@@ -51,6 +52,9 @@ struct SurfaceParams {
   double canny_low = 40.0, canny_high = 120.0;
   double max_edge_shift_px = 4.0;  ///< An edge is moved at most this far onto a Hough line.
   double max_edge_angle_rad = 0.07;
+
+  /// Cylinders' labels (views with 3D points): PnP and its checks (cylinder_pose.h).
+  CylinderPoseParams cylinder;
 
   /// Mask: pixels nearer than the face's plane by more than this are occluders (a hand).
   double occluder_margin_m = 0.015;

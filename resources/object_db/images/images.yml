@@ -125,16 +125,18 @@ images:
    -
       id: 17
       name: spice-jar
-      face: side
-      file: "17-spice-jar-side.png"
-      width_m: 4.3301270189221933e-02
+      face: label
+      file: "17-spice-jar-label.png"
+      width_m: 1.5707963267948966e-01
       height_m: 1.0000000000000001e-01
       radius_m: 2.5000000000000001e-02
+      margin_px: 48
    -
       id: 18
       name: tea-tin
-      face: side
-      file: "18-tea-tin-side.png"
-      width_m: 6.4951905283832892e-02
+      face: label
+      file: "18-tea-tin-label.png"
+      width_m: 2.3561944901923448e-01
       height_m: 1.2000000000000000e-01
       radius_m: 3.7499999999999999e-02
+      margin_px: 48

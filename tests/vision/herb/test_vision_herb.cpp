@@ -14,7 +14,7 @@
 #include "engine/vision/herb/held_object_box.h"
 #include "engine/vision/herb/held_object_classifier.h"
 #include "engine/vision/herb/herb_perception.h"
-#include "sim/resources.h"
+#include "engine/resources.h"
 #include "sim/world/sim_skeleton.h"
 #include "tests/vision/common/vision_scene.h"
 
@@ -85,7 +85,7 @@ Skeleton scriptedSkeleton(double stamp_s, const SkeletonArm& right) {
 }
 
 std::filesystem::path modelFile() {
-  return sim::resourceDir() / "vision" / "held_object_svm.yml.gz";
+  return resourceDir() / "vision" / "held_object_svm.yml.gz";
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include <QJsonDocument>
 #include <stdexcept>
 
-#include "sim/resources.h"
+#include "engine/resources.h"
 #include "sim/scenario/human_geometry.h"
 #include "sim/world/scene_layout.h"
 
@@ -12,7 +12,7 @@ namespace handover::test {
 
 PointingScene::PointingScene(const PointingSetup& s) {
   // The scenario file with the point block edited, written where VisionScene reads it by path.
-  QFile in(QString::fromStdString((sim::resourceDir() / "scenarios" / "pointing.json").string()));
+  QFile in(QString::fromStdString((resourceDir() / "scenarios" / "pointing.json").string()));
   if (!in.open(QIODevice::ReadOnly))
     throw std::runtime_error("cannot read resources/scenarios/pointing.json");
   QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();

@@ -66,8 +66,9 @@ inline Eigen::Isometry3d cameraOblique(
 /// render_object_images.cpp; a cylinder's label): where the detector's definition puts the
 /// centre and θz. A box: the centre of the visible face of that pair (opposite faces wear the
 /// same print; the one facing the camera), θz the world yaw of that face's image x axis
-/// (right = up × outward normal), modulo π. A cylinder: its axis at mid-height (the label spans
-/// the height), θz the yaw of the object's −y (the label's chord x, seen from −x), modulo 2π.
+/// (right = up × outward normal), modulo π. A cylinder: its origin (the axis at mid-height), θz
+/// the yaw of the object's +x, where the texture's centre column faces (s = 0.5 + θ/2π,
+/// sim/render/unit_meshes.cpp), modulo 2π: a label has no symmetry.
 struct FaceTruth {
   Eigen::Vector3d p_camera_centre = Eigen::Vector3d::Zero();
   double theta_z_rad = 0.0;
@@ -84,7 +85,7 @@ inline FaceTruth faceTruth(const VisionScene& scene, const Eigen::Isometry3d& T_
   auto yaw = [](const Eigen::Vector3d& v) { return std::atan2(v.y(), v.x()); };
   if (object.spec().shape != sim::ObjectShape::Box) {
     t.p_camera_centre = T_cw * T_wo.translation();
-    t.theta_z_rad = yaw(T_wo.linear() * -Eigen::Vector3d::UnitY());
+    t.theta_z_rad = yaw(T_wo.linear() * Eigen::Vector3d::UnitX());
     return t;
   }
   const Eigen::Vector3d half = object.spec().halfExtents();

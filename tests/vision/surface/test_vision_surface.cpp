@@ -91,6 +91,25 @@ void TestVisionSurface::shippedDatabaseHasTheTexturedObjects() {
     }
     QCOMPARE(db->find(e->name), e);
   }
+  // The cylinders' labels carry each keypoint's 3D point on the side (for PnP): on the radius,
+  // within the height, at the longitude its column says (s = 0.5 + θ/2π, margins excluded).
+  for (const char* name : {"spice-jar", "tea-tin"}) {
+    const ObjectView& v = db->find(name)->views.at(0);
+    QCOMPARE(v.face, std::string("label"));
+    QCOMPARE(v.points_object_m.size(), v.keypoints_px.size());
+    const double r = v.radius_m, h = v.height_m;
+    QVERIFY(std::abs(v.width_m - 2 * std::numbers::pi * r) < 1e-9);
+    const double margin = v.outline_px[0].x, label_cols = v.image_size.width - 2 * margin;
+    for (std::size_t i = 0; i < v.points_object_m.size(); ++i) {
+      const cv::Point3f& P = v.points_object_m[i];
+      QVERIFY(std::abs(std::hypot(P.x, P.y) - r) < 1e-5);
+      QVERIFY(std::abs(P.z) <= h / 2 + 1e-6);
+      const double s = 0.5 + std::atan2(P.y, P.x) / (2 * std::numbers::pi);
+      const double x = margin + s * label_cols;
+      const double dx = std::abs(x - v.keypoints_px[i].x);
+      QVERIFY2(std::min(dx, label_cols - dx) < 0.01, qPrintable(QString::number(dx)));
+    }
+  }
   QVERIFY(db->find("JUICE-BOX") != nullptr);  // names are case-insensitive
   QVERIFY(db->find("red-cube") == nullptr);   // textureless: not in the database
   QVERIFY(db->find("99") == nullptr);
@@ -199,7 +218,8 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   // horizontal, at azimuths up to ±55° and 0.45–0.8 m, and from straight above where a top is
   // big enough to land on (cereal box, shoe box), under all four lights. Each view is a first
   // lock. 000 §3A's requirement: the right object, its centre within 1 cm and θz within 5°
-  // (surface_views.h: a box's matched face centre, θz modulo π; a tin's axis).
+  // (surface_views.h: a box's matched face centre, θz modulo π; a cylinder's origin on its axis
+  // and the yaw of its +x, modulo 2π: the cylinders are posed by PnP on their unwrapped label).
   const auto db = shippedDb();
   struct Pose {
     double az_deg, el_deg, dist_m;
@@ -276,12 +296,15 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
         100.0 * right / views);
   qInfo("found but > 2 cm or > 10° off: %d", found_wrong_place);
   // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of all these views; measured
-  // 98 / 240 (40.8 %). The two big boxes (cereal, shoe) reach 66 / 80; the juice box and the
-  // book (faces 3–6.5 cm across, 20–50 px at these distances) and the curved tins (the flat
-  // label model fails RANSAC off the label's centre line) are found in few views, and the dark
-  // preset in 12 / 60. These assertions guard what is reached against regression; they do not
-  // claim the target.
-  QVERIFY2(right >= 0.38 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
+  // 107 / 240 (44.6 %). The two big boxes (cereal, shoe) reach 66 / 80; the juice box and the
+  // book (faces 3–6.5 cm across, 20–50 px at these distances) are found in few views, and the
+  // dark preset in 12 / 60. The cylinders, now posed by PnP on their unwrapped label: the tea
+  // tin 9 / 32 (3 / 8 under normal, warm, cold; 0 / 8 dark), every one it reports right; the
+  // spice jar (5 cm across: 35–60 px) 0 / 32: too few of its SIFT matches are right (4–9 PnP
+  // inliers of 10–20 matches). These assertions guard what is reached against regression;
+  // they do not claim the target.
+  QVERIFY2(right >= 0.43 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
+  QVERIFY2(per_object[18].first >= 8, qPrintable(QString("tea-tin: %1").arg(per_object[18].first)));
   const int big = per_object[5].first + per_object[15].first;
   QVERIFY2(big >= 0.78 * (per_object[5].second + per_object[15].second),
            qPrintable(QString("cereal + shoe box: %1").arg(big)));

@@ -3,7 +3,8 @@
 //   handover-object-db --images DIR --out DIR
 //
 // DIR/images.yml lists the images (id, name, face, file, width_m, height_m, optional radius_m
-// for a cylinder's label), as the simulator's
+// for a cylinder's label; face "label" with margin_px: a cylinder's whole side unwrapped, see
+// ObjectDatabase::addCylinderLabel), as the simulator's
 // handover-object-images writes them or as anyone may for photographs. Engine-only: no sim.
 
 #include <filesystem>
@@ -50,10 +51,19 @@ int main(int argc, char** argv) {
       const cv::Mat bgr = cv::imread((images / file).string(), cv::IMREAD_COLOR);
       if (bgr.empty())
         throw std::runtime_error((images / file).string() + ": cannot read image");
-      db.addImage(static_cast<int>(e["id"]), static_cast<std::string>(e["name"]),
-                  static_cast<std::string>(e["face"]), bgr, static_cast<double>(e["width_m"]),
-                  static_cast<double>(e["height_m"]), {}, (rel / file).string(),
-                  e["radius_m"].empty() ? 0.0 : static_cast<double>(e["radius_m"]));
+      const double radius_m = e["radius_m"].empty() ? 0.0 : static_cast<double>(e["radius_m"]);
+      if (static_cast<std::string>(e["face"]) == "label") {
+        if (radius_m <= 0.0 || e["margin_px"].empty())
+          throw std::runtime_error((images / file).string() +
+                                   ": a label needs radius_m > 0 and margin_px");
+        db.addCylinderLabel(static_cast<int>(e["id"]), static_cast<std::string>(e["name"]), bgr,
+                            radius_m, static_cast<double>(e["height_m"]),
+                            static_cast<int>(e["margin_px"]), (rel / file).string());
+      } else {
+        db.addImage(static_cast<int>(e["id"]), static_cast<std::string>(e["name"]),
+                    static_cast<std::string>(e["face"]), bgr, static_cast<double>(e["width_m"]),
+                    static_cast<double>(e["height_m"]), {}, (rel / file).string(), radius_m);
+      }
       std::cout << file << ": " << db.entries().back().views.back().keypoints_px.size()
                 << " SIFT features\n";
     }

@@ -1,8 +1,8 @@
-#include "sim/resources.h"
+#include "engine/resources.h"
 
 #include <cstdlib>
 
-namespace handover::sim {
+namespace handover {
 
 std::filesystem::path resourceDir() {
   if (const char* env = std::getenv("HANDOVER_RESOURCES"); env != nullptr && *env != '\0') {
@@ -11,4 +11,4 @@ std::filesystem::path resourceDir() {
   return HANDOVER_RESOURCE_DIR;
 }
 
-}  // namespace handover::sim
+}  // namespace handover
