@@ -4,6 +4,7 @@
 #include "engine/vision/frame_check.h"
 #include "engine/vision/grasp_area.h"
 #include "engine/vision/vision_status.h"
+#include "sim/scenario/object_catalog.h"
 #include "tests/vision/common/vision_scene.h"
 
 using namespace handover;
@@ -20,6 +21,7 @@ class TestVisionCore : public QObject {
   void graspAreaOfARectangleIsAnalytic();
   void graspAreaIsTheNarrowBandOfATee();
   void graspAreaOfTheRealHeldObject();
+  void graspabilityIsRightForEveryObject();
 };
 
 void TestVisionCore::graspAreaOfARectangleIsAnalytic() {
@@ -157,6 +159,57 @@ void TestVisionCore::labelsShowTheHeldObjectInFrontOfTheHand() {
   const float z = view.ideal_depth_m.at<float>(240, 320);
   QVERIFY2(z > 0.7f && z < 0.8f, qPrintable(QString::number(z)));
   QVERIFY(cv::countNonZero(view.maskOf(sim::SceneLabel::Face)) > 100);
+}
+
+void TestVisionCore::graspabilityIsRightForEveryObject() {
+  // 000 Eq. 4 on every catalogue object standing on the table (the to-human task), seen level
+  // from the robot's side at 0.8 m: the measured grasp area against the truth from the object's
+  // size and pose. Truth: the fingers close along the camera's x axis, so the width is the
+  // object's extent along it and the height its extent along the camera's y axis. (Held in a
+  // hand, the fingers cover part of the object, and GA is rightly only what is free of them.)
+  const std::vector<sim::ObjectSpec> catalog = sim::loadObjectCatalog();
+  const vision::GripperGeometry gripper;
+  int checked = 0;
+  for (const sim::ObjectSpec& spec : catalog) {
+    test::VisionSceneOptions options;
+    options.scenario = "natural-receiver";
+    options.object = spec.name;
+    test::VisionScene scene(options);
+    const Eigen::Isometry3d T_world_camera =
+        test::VisionScene::cameraFacing(scene.taskObjectCentre(), 0.8);
+    test::SceneView view;
+    scene.view(T_world_camera, view);
+    const Eigen::Matrix3d R_camera_object =
+        T_world_camera.linear().transpose() * scene.world().taskObject().T_world_object().linear();
+    const Eigen::Vector3d half = spec.halfExtents();
+    auto extent = [&](int camera_axis) {
+      const Eigen::Vector3d axis = R_camera_object.row(camera_axis).transpose();  // in object
+      if (spec.shape == sim::ObjectShape::Box)
+        return 2.0 * axis.cwiseAbs().dot(half);
+      // Cylinder: radius across its axis (object z), half-height along it.
+      const double along = std::abs(axis.z());
+      return 2.0 * (half.z() * along + half.x() * std::sqrt(std::max(0.0, 1.0 - along * along)));
+    };
+    const double width = extent(0), height = extent(1);
+    // Objects within 3 mm of a threshold are left out: a pixel at 0.8 m is 1.5 mm.
+    if (std::abs(width - gripper.grip_width_m) < 0.003 ||
+        std::abs(height - gripper.grip_height_m) < 0.003) {
+      qInfo("%s: width %.3f m, height %.3f m — on a threshold, skipped", spec.name.c_str(), width,
+            height);
+      continue;
+    }
+    const bool truth = width < gripper.grip_width_m && height > gripper.grip_height_m;
+    vision::GraspAreaWorkspace ws;
+    const vision::GraspArea ga =
+        vision::measureGraspArea(view.maskOf(sim::SceneLabel::TaskObject), view.ideal_depth_m,
+                                 view.frame.intrinsics, gripper, ws);
+    qInfo("%s: true width %.3f height %.3f → %s; measured %.3f × %.3f → %s", spec.name.c_str(),
+          width, height, truth ? "graspable" : "not graspable", ga.width_m, ga.height_m,
+          ga.graspable ? "graspable" : "not graspable");
+    QVERIFY2(ga.graspable == truth, spec.name.c_str());
+    ++checked;
+  }
+  QVERIFY2(checked == static_cast<int>(catalog.size()), qPrintable(QString::number(checked)));
 }
 
 QTEST_GUILESS_MAIN(TestVisionCore)
