@@ -94,7 +94,7 @@ void SurfaceObjectDetector::setTarget(std::string_view id_or_name) {
 
 void SurfaceObjectDetector::reset() {
   locked_ = false;
-  has_prev_stamp_ = false;
+  clock_.reset();
 }
 
 void SurfaceObjectDetector::fail(VisionStatus status, std::string reason) {
@@ -121,9 +121,7 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
   result_.tracking = false;
   result_.inliers = 0;
   result_.stamp_s = frame.stamp_s;
-  result_.packet.time_dif_s = has_prev_stamp_ ? frame.stamp_s - prev_stamp_s_ : 0.0;
-  has_prev_stamp_ = true;
-  prev_stamp_s_ = frame.stamp_s;
+  result_.packet.time_dif_s = clock_.tick(frame.stamp_s);
   if (target_ == nullptr) {
     fail(VisionStatus::InvalidInput, "no target object set");
     return result_;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/surface/candidate_regions.h"
 #include "engine/vision/surface/cylinder_pose.h"
 #include "engine/vision/surface/edge_refine.h"
@@ -79,8 +80,7 @@ class SurfaceObjectDetector {
   cv::Mat gray_;
   cv::Mat1f depth_;
   bool has_depth_ = false;
-  bool has_prev_stamp_ = false;
-  double prev_stamp_s_ = 0.0;
+  FrameClock clock_;
   Eigen::Matrix3d R_world_camera_ = Eigen::Matrix3d::Identity();
   std::string why_;  ///< Why the last search or track failed.
 

@@ -48,7 +48,7 @@ WristDetection& WristModelDetector::fail(VisionStatus status, std::string reason
 
 const WristDetection& WristModelDetector::detect(const RgbdFrame& frame) {
   out_.stamp_s = frame.stamp_s;
-  out_.packet.time_dif_s = have_last_ ? frame.stamp_s - last_stamp_s_ : 0.0;
+  out_.packet.time_dif_s = clock_.tick(frame.stamp_s);
   out_.reason.clear();
   out_.grasp = GraspArea{};
   out_.sections = out_.forearm_sections = 0;
@@ -63,8 +63,6 @@ const WristDetection& WristModelDetector::detect(const RgbdFrame& frame) {
     out_.forearm_mask.release();
     return fail(VisionStatus::InvalidInput, bad);
   }
-  last_stamp_s_ = frame.stamp_s;
-  have_last_ = true;
   const cv::Size size = frame.depth_m.size();
   out_.object_mask.create(size);
   out_.hand_mask.create(size);

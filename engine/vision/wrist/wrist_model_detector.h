@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/frame_check.h"
 #include "engine/vision/grasp_area.h"
 #include "engine/vision/vision_packet.h"
 #include "engine/vision/wrist/arm_sections.h"
@@ -66,8 +67,7 @@ class WristModelDetector {
 
   WristParams params_;
   WristDetection out_;
-  double last_stamp_s_ = 0.0;
-  bool have_last_ = false;
+  FrameClock clock_;
 
   cv::Mat1f depth_;      // sanitized, full resolution
   cv::Mat1f half_;       // half resolution: mean of the valid readings of each 2×2 block
