@@ -9,12 +9,12 @@
 #include <functional>
 #include <vector>
 
+#include "engine/resources.h"
 #include "engine/vision/herb/hand_correction.h"
 #include "engine/vision/herb/hand_frame.h"
 #include "engine/vision/herb/handoff_intent.h"
 #include "engine/vision/herb/held_object_box.h"
 #include "engine/vision/herb/held_object_classifier.h"
-#include "engine/resources.h"
 #include "sim/world/sim_skeleton.h"
 #include "tests/vision/common/vision_scene.h"
 

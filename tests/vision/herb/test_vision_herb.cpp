@@ -8,13 +8,13 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/resources.h"
 #include "engine/vision/herb/hand_correction.h"
 #include "engine/vision/herb/hand_frame.h"
 #include "engine/vision/herb/handoff_intent.h"
 #include "engine/vision/herb/held_object_box.h"
 #include "engine/vision/herb/held_object_classifier.h"
 #include "engine/vision/herb/herb_perception.h"
-#include "engine/resources.h"
 #include "sim/world/sim_skeleton.h"
 #include "tests/vision/common/vision_scene.h"
 
