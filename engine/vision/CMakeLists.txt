@@ -1,6 +1,7 @@
 # Perception on RGB-D frames (issue 3): one folder per family of detectors, each adding its
 # sources to the engine library. No widgets, no simulator: frames come from any source.
 target_sources(handover_engine PRIVATE
+  disjoint_sets.h
   frame_check.cpp
   grasp_area.cpp
   grasp_area.h

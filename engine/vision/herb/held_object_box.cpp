@@ -16,14 +16,6 @@ double quantile(std::vector<double>& v, double q) {
 
 }  // namespace
 
-int HeldObjectBoxExtractor::find(int i) {
-  while (parent_[i] != i) {
-    parent_[i] = parent_[parent_[i]];  // path halving
-    i = parent_[i];
-  }
-  return i;
-}
-
 HeldObjectBox HeldObjectBoxExtractor::extract(
     const RgbdFrame& frame, const Eigen::Isometry3d& T_world_hand,
     const std::optional<Eigen::Vector3d>& p_world_wrist,
@@ -63,11 +55,9 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
                       (roi.height + step - 1) / step + 1);
   const cv::Rect cells = groi & cv::Rect(0, 0, grid_.cols, grid_.rows);
   grid_(cells).setTo(-1);
-  parent_.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    parent_[i] = i;
+  sets_.reset(n);
+  for (int i = 0; i < n; ++i)
     grid_(points_[i].v / step, points_[i].u / step) = i;
-  }
   auto depthOf = [&](int i) { return depth_(points_[i].v, points_[i].u); };
   constexpr int kOffsets[][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}, {0, 2}, {2, 0}, {2, -2}, {2, 2}};
   for (int i = 0; i < n; ++i) {
@@ -82,14 +72,12 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
       const int j = grid_(rr, cc);
       if (j < 0 || std::abs(depthOf(j) - z) > tol)
         continue;
-      const int a = find(i), b = find(j);
-      if (a != b)
-        parent_[std::max(a, b)] = std::min(a, b);
+      sets_.unite(i, j);
     }
   }
   cluster_size_.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i)
-    ++cluster_size_[find(i)];
+    ++cluster_size_[sets_.find(i)];
 
   // Step 4: the cluster nearest the hand origin, among those that are not stray outliers.
   int hand_root = -1;
@@ -97,7 +85,7 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
   for (int i = 0; i < n; ++i) {
     if (cluster_size_[i] >= params_.min_cluster_points)
       ++r.clusters;
-    const int root = find(i);
+    const int root = sets_.find(i);
     if (cluster_size_[root] < params_.min_cluster_points)
       continue;
     const double d = points_[i].p_box.norm();
@@ -117,7 +105,8 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
     const Eigen::Vector3d robot_h = T_world_hand.inverse() * *p_world_robot_hand;
     int around = 0;
     for (int i = 0; i < n; ++i) {
-      if (find(i) == hand_root && (points_[i].p_box - robot_h).norm() <= params_.robot_radius_m)
+      if (sets_.find(i) == hand_root &&
+          (points_[i].p_box - robot_h).norm() <= params_.robot_radius_m)
         ++around;
     }
     if (around >= params_.robot_min_points) {
@@ -137,7 +126,7 @@ HeldObjectBox HeldObjectBoxExtractor::extract(
   for (auto& a : axis_)
     a.clear();
   for (int i = 0; i < n; ++i) {
-    if (find(i) != hand_root || points_[i].p_box.z() < cut_z)
+    if (sets_.find(i) != hand_root || points_[i].p_box.z() < cut_z)
       continue;
     kept_.push_back(i);
     for (int k = 0; k < 3; ++k)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/robot/rgbd_frame.h"
+#include "engine/vision/disjoint_sets.h"
 #include "engine/vision/frame_check.h"
 #include "engine/vision/herb/box_cloud.h"
 #include "engine/vision/vision_packet.h"
@@ -85,13 +86,11 @@ class HeldObjectBoxExtractor {
   const HeldObjectBoxParams& params() const { return params_; }
 
  private:
-  int find(int i);
-
   HeldObjectBoxParams params_;
   cv::Mat1f depth_;
   std::vector<BoxPoint> points_;
-  cv::Mat1i grid_;           // decimated pixel → point index, −1 where none
-  std::vector<int> parent_;  // union-find over points
+  cv::Mat1i grid_;     // decimated pixel → point index, −1 where none
+  DisjointSets sets_;  // clusters of points
   std::vector<int> cluster_size_;
   std::vector<int> kept_;                    // point indices of the final box
   std::array<std::vector<double>, 3> axis_;  // for the quantiles

@@ -5,34 +5,14 @@
 
 namespace handover::vision {
 
-int DepthComponents::find(int i) {
-  while (parent_[i] != i) {
-    parent_[i] = parent_[parent_[i]];
-    i = parent_[i];
-  }
-  return i;
-}
-
-void DepthComponents::unite(int a, int b) {
-  a = find(a);
-  b = find(b);
-  if (a == b)
-    return;
-  if (a < b)
-    parent_[b] = a;
-  else
-    parent_[a] = b;
-}
-
 void DepthComponents::label(const cv::Mat1f& depth_m, double z_min, double z_max,
                             const DepthJump& jump, int min_area_px) {
   const int rows = depth_m.rows, cols = depth_m.cols;
   labels_.create(rows, cols);
-  parent_.clear();
-  parent_.push_back(0);  // label 0 = none
+  sets_.reset(1);  // label 0 = none
   const float lo = static_cast<float>(z_min), hi = static_cast<float>(z_max);
 
-  // Pass 1: provisional labels from the left and upper neighbours, equivalences in parent_.
+  // Pass 1: provisional labels from the left and upper neighbours, equivalences in sets_.
   for (int v = 0; v < rows; ++v) {
     const float* z = depth_m.ptr<float>(v);
     const float* zu = v > 0 ? depth_m.ptr<float>(v - 1) : nullptr;
@@ -48,11 +28,10 @@ void DepthComponents::label(const cv::Mat1f& depth_m, double z_min, double z_max
       const int left = u > 0 && l[u - 1] != 0 && std::abs(z[u - 1] - zc) < tau ? l[u - 1] : 0;
       const int up = lu != nullptr && lu[u] != 0 && std::abs(zu[u] - zc) < tau ? lu[u] : 0;
       if (left == 0 && up == 0) {
-        l[u] = static_cast<int>(parent_.size());
-        parent_.push_back(l[u]);
+        l[u] = sets_.add();
       } else if (left != 0 && up != 0) {
         l[u] = std::min(left, up);
-        unite(left, up);
+        sets_.unite(left, up);
       } else {
         l[u] = left != 0 ? left : up;
       }
@@ -60,23 +39,21 @@ void DepthComponents::label(const cv::Mat1f& depth_m, double z_min, double z_max
   }
 
   // Pass 2: resolve to roots, count, then renumber the components that are big enough.
-  const int provisional = static_cast<int>(parent_.size());
+  const int provisional = sets_.size();
   remap_.assign(provisional, 0);
   components_.clear();
   std::vector<int>& area = remap_;  // first used as the root's area, then as the new label
-  for (int i = 1; i < provisional; ++i)
-    parent_[i] = find(i);
   for (int v = 0; v < rows; ++v) {
     int* l = labels_.ptr<int>(v);
     for (int u = 0; u < cols; ++u) {
       if (l[u] != 0) {
-        l[u] = parent_[l[u]];
+        l[u] = sets_.find(l[u]);
         ++area[l[u]];
       }
     }
   }
   for (int i = 1; i < provisional; ++i) {
-    if (parent_[i] == i && area[i] >= min_area_px) {
+    if (sets_.find(i) == i && area[i] >= min_area_px) {
       DepthComponent c;
       c.label = static_cast<int>(components_.size()) + 1;
       c.area_px = 0;

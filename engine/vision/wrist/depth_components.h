@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "engine/vision/disjoint_sets.h"
+
 namespace handover::vision {
 
 struct DepthJump {
@@ -30,7 +32,7 @@ struct DepthComponent {
   }
 };
 
-/// Reusable buffers of the labelling (union-find parents, per-label stats).
+/// Reusable buffers of the labelling (union-find, per-label stats).
 class DepthComponents {
  public:
   /// Labels `depth_m` (CV_32FC1, 0 = none) inside [z_min, z_max]. `labels` gets 0 outside any
@@ -42,11 +44,8 @@ class DepthComponents {
   const std::vector<DepthComponent>& components() const { return components_; }
 
  private:
-  int find(int i);
-  void unite(int a, int b);
-
   cv::Mat1i labels_;
-  std::vector<int> parent_;
+  DisjointSets sets_;
   std::vector<int> remap_;
   std::vector<DepthComponent> components_;
 };

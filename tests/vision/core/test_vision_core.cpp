@@ -1,6 +1,7 @@
 // The shared pieces of vision: frame validation and the ground-truth fixture itself.
 #include <QTest>
 
+#include "engine/vision/disjoint_sets.h"
 #include "engine/vision/frame_check.h"
 #include "engine/vision/grasp_area.h"
 #include "engine/vision/vision_status.h"
@@ -17,6 +18,7 @@ class TestVisionCore : public QObject {
   void badFramesAreNamed();
   void sanitizeTurnsHolesIntoZero();
   void prepareFrameRefusesDepthWithoutReadings();
+  void disjointSetsKeepTheSmallestRoot();
   void labelsShowTheHeldObjectInFrontOfTheHand();
   void graspAreaOfARectangleIsAnalytic();
   void graspAreaIsTheNarrowBandOfATee();
@@ -140,6 +142,24 @@ void TestVisionCore::prepareFrameRefusesDepthWithoutReadings() {
   QCOMPARE(clock.tick(2.1), 2.1 - 2.0);
   clock.reset();
   QCOMPARE(clock.tick(5.0), 0.0);
+}
+
+void TestVisionCore::disjointSetsKeepTheSmallestRoot() {
+  vision::DisjointSets sets;
+  sets.reset(3);
+  QCOMPARE(sets.add(), 3);
+  QCOMPARE(sets.add(), 4);
+  sets.unite(4, 3);
+  sets.unite(3, 1);
+  QCOMPARE(sets.find(4), 1);
+  QCOMPARE(sets.find(3), 1);
+  QCOMPARE(sets.find(0), 0);
+  QCOMPARE(sets.find(2), 2);
+  sets.unite(2, 4);
+  QCOMPARE(sets.find(2), 1);
+  sets.reset(2);
+  QCOMPARE(sets.size(), 2);
+  QCOMPARE(sets.find(1), 1);
 }
 
 void TestVisionCore::labelsShowTheHeldObjectInFrontOfTheHand() {
