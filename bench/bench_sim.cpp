@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_stats.h"
 #include "sim/world/scripted_robot.h"
 #include "sim/world/sim_world.h"
 
@@ -25,15 +26,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
-}
+using bench::median;
+using bench::percentile;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();

@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "bench/bench_stats.h"
 #include "engine/resources.h"
 #include "engine/vision/herb/hand_correction.h"
 #include "engine/vision/herb/hand_frame.h"
@@ -33,8 +34,7 @@ double medianMs(int runs, const std::function<void()>& f) {
     ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::nth_element(ms.begin(), ms.begin() + runs / 2, ms.end());
-  return ms[static_cast<std::size_t>(runs / 2)];
+  return bench::median(std::move(ms));
 }
 
 }  // namespace

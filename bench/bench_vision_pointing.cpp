@@ -8,20 +8,12 @@
 #include <opencv2/core/utility.hpp>
 #include <vector>
 
+#include "bench/bench_stats.h"
 #include "engine/vision/pointing/pointing_detector.h"
 #include "sim/scenario/human_geometry.h"
 #include "tests/vision/common/vision_scene.h"
 
 using namespace handover;
-
-namespace {
-
-double medianOf(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
@@ -62,7 +54,7 @@ int main(int argc, char** argv) {
       pointed += r.packet.status == vision::VisionStatus::ObjectPointedAt;
     }
   }
-  const double median = medianOf(ms);
+  const double median = bench::median(ms);
   std::printf("bench_vision_pointing: %zu detections of 640x480 frames, one thread\n", ms.size());
   std::printf(
       "  PointingDetector::detect  median %.2f ms  (%.0f Hz; object pointed at in %d/%zu)\n",

@@ -9,6 +9,7 @@
 #include <opencv2/objdetect.hpp>
 #include <vector>
 
+#include "bench/bench_stats.h"
 #include "engine/vision/skin/load_free_hand_detector.h"
 #include "engine/vision/skin/skin_carried_object_detector.h"
 #include "tests/vision/common/vision_scene.h"
@@ -24,10 +25,7 @@ double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_stats.h"
 #include "engine/vision/surface/object_database.h"
 #include "engine/vision/surface/resource_dir.h"
 #include "engine/vision/surface/surface_object_detector.h"
@@ -23,10 +24,7 @@ using namespace handover;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using bench::median;
 
 }  // namespace
 
