@@ -221,14 +221,14 @@ void SimWorld::renderSensedFrom(const Eigen::Isometry3d& T_world_camera, RgbdFra
 }
 
 void SimWorld::renderLabels(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
-                            cv::Mat& labels) {
+                            cv::Mat& labels, cv::Mat* ideal_depth_m) {
   // A pixel shows label L where the scene's nearest surface is one of L's: render the whole
   // scene's depth, then each label's items alone, and keep the pixels whose depths agree.
   Renderer& r = renderer();
   draw_items_.clear();
   collectDrawItems(draw_items_);
   const Lighting light = lightingFor(lighting_);
-  cv::Mat full_depth;
+  cv::Mat& full_depth = ideal_depth_m != nullptr ? *ideal_depth_m : label_full_depth_;
   r.render(draw_items_, K, T_world_camera, light, label_bgr_, full_depth);
   labels.create(K.height, K.width, CV_8UC1);
   labels.setTo(static_cast<int>(SceneLabel::Background));

@@ -73,9 +73,10 @@ class SimWorld {
   /// T_world_camera: vision tests view the hand from chosen poses without driving the arm.
   void renderSensedFrom(const Eigen::Isometry3d& T_world_camera, RgbdFrame& frame);
   /// Ground-truth labels (CV_8UC1 of SceneLabel) of what each pixel of an ideal frame from
-  /// T_world_camera shows. Costs one depth render per label present (~3 ms each).
+  /// T_world_camera shows, and that frame's ideal depth if asked for (it is rendered anyway).
+  /// Costs one depth render per label present (~3 ms each).
   void renderLabels(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
-                    cv::Mat& labels);
+                    cv::Mat& labels, cv::Mat* ideal_depth_m = nullptr);
   /// The operator's fixed overview of the scene (no depth noise model).
   void renderOverview(RgbdFrame& frame);
   static Eigen::Isometry3d T_world_overview();
@@ -121,7 +122,7 @@ class SimWorld {
   std::vector<DrawItem> draw_items_;
   std::vector<DrawItem> label_items_;
   cv::Mat ideal_depth_;
-  cv::Mat label_bgr_, label_depth_;
+  cv::Mat label_bgr_, label_depth_, label_full_depth_;
 };
 
 }  // namespace handover::sim

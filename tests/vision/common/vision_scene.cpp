@@ -49,10 +49,9 @@ Eigen::Isometry3d VisionScene::cameraFacing(const Eigen::Vector3d& target_world,
 
 void VisionScene::view(const Eigen::Isometry3d& T_world_camera, SceneView& out) {
   world_->renderSensedFrom(T_world_camera, out.frame);
-  RgbdFrame ideal;
-  world_->renderFrom(T_world_camera, ideal);
-  out.ideal_depth_m = ideal.depth_m;
-  world_->renderLabels(out.frame.intrinsics, T_world_camera, out.labels);
+  // A fresh buffer each view, as before: callers may keep a shallow copy of the last one.
+  out.ideal_depth_m.release();
+  world_->renderLabels(out.frame.intrinsics, T_world_camera, out.labels, &out.ideal_depth_m);
 }
 
 }  // namespace handover::test
