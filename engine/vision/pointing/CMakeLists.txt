@@ -6,7 +6,5 @@ add_library(handover_vision_pointing STATIC
   pointing_detector.h
   same_distance.cpp
   same_distance.h
-  skin_mask.cpp
-  skin_mask.h
 )
-target_link_libraries(handover_vision_pointing PUBLIC handover_engine)
+target_link_libraries(handover_vision_pointing PUBLIC handover_vision_skin)

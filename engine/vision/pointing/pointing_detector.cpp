@@ -94,7 +94,8 @@ const PointingResult& PointingDetector::detect(const RgbdFrame& frame) {
 
 bool PointingDetector::findHand(const RgbdFrame& frame) {
   const CameraIntrinsics& K = frame.intrinsics;
-  vision::skinMask(frame.bgr, params_.skin, hsv_, skin_);
+  cv::cvtColor(frame.bgr, hsv_, cv::COLOR_BGR2HSV);
+  cv::inRange(hsv_, params_.skin.lo, params_.skin.hi, skin_);
   // Opening drops speckle from sensor noise; closing mends the seams between drawn parts.
   cv::morphologyEx(skin_, skin_open_, cv::MORPH_OPEN, morph_kernel_);
   cv::morphologyEx(skin_open_, skin_open_, cv::MORPH_CLOSE, morph_kernel_);

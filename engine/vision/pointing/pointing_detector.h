@@ -20,13 +20,14 @@
 #include "engine/vision/frame_check.h"
 #include "engine/vision/pointing/fingertip.h"
 #include "engine/vision/pointing/same_distance.h"
-#include "engine/vision/pointing/skin_mask.h"
+#include "engine/vision/skin/skin_range.h"
 #include "engine/vision/vision_packet.h"
 
 namespace handover::vision {
 
 struct PointingParams {
-  SkinRange skin;  ///< 000 Eq. 2 by default; a caller that knows the skin better may narrow it.
+  /// 000 Eq. 2 by default; a caller that knows the skin better (the face model) may narrow it.
+  SkinRange skin = generalSkinRange();
   double min_hand_area_m2 = 0.0015;       ///< A blob smaller than ~4 × 4 cm is no hand.
   double min_valid_depth_fraction = 0.3;  ///< Of a blob's pixels; fewer: too near or holes.
   /// The hand is the blob's skin within this of its median depth: skin-like specks of things
