@@ -13,3 +13,13 @@ foreach(part surface skin wrist pointing herb tracking)
     target_link_libraries(bench_vision_${part} PRIVATE handover_vision_${part} vision_scene)
   endif()
 endforeach()
+
+# Engine: one control step, and whole episodes (real-time factor per perception mode).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_control_step.cpp)
+  add_executable(bench_control_step bench_control_step.cpp)
+  target_link_libraries(bench_control_step PRIVATE handover_control)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_episode.cpp)
+  add_executable(bench_episode bench_episode.cpp)
+  target_link_libraries(bench_episode PRIVATE handover_sim_link)
+endif()
