@@ -1,0 +1,289 @@
+#include "engine/control/arm_model.h"
+
+#include <QByteArray>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+#include <QJsonValue>
+#include <QSet>
+#include <QString>
+#include <QStringList>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "engine/resources.h"
+
+namespace handover::control {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+/// Reads one JSON object strictly: every key must be consumed by a getter or it is "unknown".
+class StrictObject {
+ public:
+  StrictObject(QJsonObject object, std::string file, std::string where)
+      : object_(std::move(object)), file_(std::move(file)), where_(std::move(where)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw std::runtime_error(file_ + ": field '" + path(field) + "' " + what);
+  }
+
+  bool has(const char* key) const { return object_.contains(QLatin1String(key)); }
+
+  double number(const char* key) {
+    const QJsonValue v = take(key);
+    if (!v.isDouble()) {
+      fail(key, "must be a number");
+    }
+    const double d = v.toDouble();
+    if (!std::isfinite(d)) {
+      fail(key, "must be finite");
+    }
+    return d;
+  }
+
+  std::string string(const char* key) {
+    const QJsonValue v = take(key);
+    if (!v.isString()) {
+      fail(key, "must be a string");
+    }
+    return v.toString().toStdString();
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const char* key) {
+    const QJsonValue v = take(key);
+    if (!v.isArray() || v.toArray().size() != N) {
+      fail(key, "must be an array of " + std::to_string(N) + " numbers");
+    }
+    const QJsonArray a = v.toArray();
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) {
+      if (!a.at(i).isDouble() || !std::isfinite(a.at(i).toDouble())) {
+        fail(std::string(key) + "[" + std::to_string(i) + "]", "must be a finite number");
+      }
+      out(i) = a.at(i).toDouble();
+    }
+    return out;
+  }
+
+  StrictObject object(const char* key) {
+    const QJsonValue v = take(key);
+    if (!v.isObject()) {
+      fail(key, "must be an object");
+    }
+    return StrictObject(v.toObject(), file_, path(key));
+  }
+
+  QJsonArray array(const char* key) {
+    const QJsonValue v = take(key);
+    if (!v.isArray()) {
+      fail(key, "must be an array");
+    }
+    return v.toArray();
+  }
+
+  StrictObject element(const QJsonArray& a, const char* key, int i) const {
+    const std::string name = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!a.at(i).isObject()) {
+      fail(name, "must be an object");
+    }
+    return StrictObject(a.at(i).toObject(), file_, path(name));
+  }
+
+  /// Call when done: any key not read is a typo or a field this version does not know.
+  void rejectUnknown() const {
+    for (const QString& key : object_.keys()) {
+      if (!used_.contains(key)) {
+        fail(key.toStdString(), "is unknown");
+      }
+    }
+  }
+
+ private:
+  QJsonValue take(const char* key) {
+    const QString k = QString::fromLatin1(key);
+    if (!object_.contains(k)) {
+      fail(key, "is missing");
+    }
+    used_.insert(k);
+    return object_.value(k);
+  }
+
+  std::string path(const std::string& field) const {
+    return where_.empty() ? field : where_ + "." + field;
+  }
+
+  QJsonObject object_;
+  std::string file_;
+  std::string where_;
+  QSet<QString> used_;
+};
+
+/// {"translation_m": [x,y,z], "rpy_deg": [roll, pitch, yaw]}, R = Rz(yaw)·Ry(pitch)·Rx(roll).
+Eigen::Isometry3d readTransform(StrictObject o) {
+  const Eigen::Vector3d t = o.vector<3>("translation_m");
+  const Eigen::Vector3d rpy = o.vector<3>("rpy_deg") * kDegToRad;
+  o.rejectUnknown();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = t;
+  return T;
+}
+
+JointModel readJoint(StrictObject o) {
+  JointModel j;
+  (void)o.string("name");  // for people reading the file
+  j.pivot_parent_m = o.vector<3>("pivot_m");
+  const Eigen::Vector3d axis = o.vector<3>("axis");
+  if (axis.norm() < 1e-9) {
+    o.fail("axis", "must not be zero");
+  }
+  j.axis = axis.normalized();
+  j.lower_rad = o.number("lower_deg") * kDegToRad;
+  j.upper_rad = o.number("upper_deg") * kDegToRad;
+  if (!(j.lower_rad < j.upper_rad)) {
+    o.fail("upper_deg", "must be above lower_deg");
+  }
+  j.max_speed_rad_s = o.number("max_speed_deg_s") * kDegToRad;
+  if (!(j.max_speed_rad_s > 0.0)) {
+    o.fail("max_speed_deg_s", "must be positive");
+  }
+  j.max_accel_rad_s2 = o.number("max_accel_deg_s2") * kDegToRad;
+  if (!(j.max_accel_rad_s2 > 0.0)) {
+    o.fail("max_accel_deg_s2", "must be positive");
+  }
+  if (o.has("zero_offset_deg")) {
+    j.zero_offset_rad = o.number("zero_offset_deg") * kDegToRad;
+  }
+  o.rejectUnknown();
+  return j;
+}
+
+}  // namespace
+
+Vector6d ArmModel::lowerLimits() const {
+  Vector6d v;
+  for (int i = 0; i < kArmJoints; ++i) {
+    v(i) = joints[static_cast<std::size_t>(i)].lower_rad;
+  }
+  return v;
+}
+
+Vector6d ArmModel::upperLimits() const {
+  Vector6d v;
+  for (int i = 0; i < kArmJoints; ++i) {
+    v(i) = joints[static_cast<std::size_t>(i)].upper_rad;
+  }
+  return v;
+}
+
+Vector6d ArmModel::maxSpeeds() const {
+  Vector6d v;
+  for (int i = 0; i < kArmJoints; ++i) {
+    v(i) = joints[static_cast<std::size_t>(i)].max_speed_rad_s;
+  }
+  return v;
+}
+
+Vector6d ArmModel::maxAccels() const {
+  Vector6d v;
+  for (int i = 0; i < kArmJoints; ++i) {
+    v(i) = joints[static_cast<std::size_t>(i)].max_accel_rad_s2;
+  }
+  return v;
+}
+
+ArmModel loadArmModel(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  QFile f(QString::fromStdString(file));
+  if (!f.open(QIODevice::ReadOnly)) {
+    throw std::runtime_error(file + ": cannot open arm model (" + f.errorString().toStdString() +
+                             ")");
+  }
+  QJsonParseError error;
+  const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
+  if (error.error != QJsonParseError::NoError) {
+    throw std::runtime_error(file + ": not valid JSON at offset " + std::to_string(error.offset) +
+                             " (" + error.errorString().toStdString() + ")");
+  }
+  if (!doc.isObject()) {
+    throw std::runtime_error(file + ": the arm model must be a JSON object");
+  }
+  StrictObject root(doc.object(), file, "");
+
+  ArmModel model;
+  if (root.has("comment")) {
+    (void)root.string("comment");  // free text for people
+  }
+  (void)root.string("units");
+  const QJsonArray joints = root.array("joints");
+  if (joints.size() != kArmJoints) {
+    root.fail("joints", "must list exactly " + std::to_string(kArmJoints) + " joints");
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    model.joints[static_cast<std::size_t>(i)] = readJoint(root.element(joints, "joints", i));
+  }
+  model.T_flange_tcp = readTransform(root.object("T_flange_tcp"));
+  model.T_flange_sensor = readTransform(root.object("T_flange_sensor"));
+  model.T_flange_camera = readTransform(root.object("T_flange_camera"));
+  model.home_q = root.vector<6>("home_q_deg") * kDegToRad;
+  for (int i = 0; i < kArmJoints; ++i) {
+    const JointModel& j = model.joints[static_cast<std::size_t>(i)];
+    if (model.home_q(i) < j.lower_rad || model.home_q(i) > j.upper_rad) {
+      root.fail("home_q_deg[" + std::to_string(i) + "]", "is outside the joint's limits");
+    }
+  }
+  StrictObject tool = root.object("tool");
+  model.tool_mass_kg = tool.number("mass_kg");
+  if (model.tool_mass_kg < 0.0) {
+    tool.fail("mass_kg", "must not be negative");
+  }
+  model.p_flange_tool_com_m = tool.vector<3>("com_flange_m");
+  tool.rejectUnknown();
+  root.rejectUnknown();
+  return model;
+}
+
+std::filesystem::path defaultArmModelPath() {
+  return resourceDir() / "robot" / "arm_model.json";
+}
+
+void forwardKinematics(const ArmModel& model, ArmData& data, const Vector6d& q) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < kArmJoints; ++i) {
+    const JointModel& j = model.joints[i];
+    T.translate(j.pivot_parent_m);
+    data.axis_world[i] = T.linear() * j.axis;
+    T.rotate(Eigen::AngleAxisd(q(static_cast<Eigen::Index>(i)) + j.zero_offset_rad, j.axis));
+    data.T_world_joint[i] = T;
+  }
+  data.T_world_flange = T;
+  data.T_world_tcp = T * model.T_flange_tcp;
+  data.T_world_sensor = T * model.T_flange_sensor;
+  data.T_world_camera = T * model.T_flange_camera;
+}
+
+void computeTcpJacobian(const ArmModel& model, ArmData& data, const Vector6d& q) {
+  forwardKinematics(model, data, q);
+  const Eigen::Vector3d p_world_tcp = data.T_world_tcp.translation();
+  for (std::size_t i = 0; i < kArmJoints; ++i) {
+    const auto col = static_cast<Eigen::Index>(i);
+    const Eigen::Vector3d& a = data.axis_world[i];
+    // Revolute joint: the tcp moves as a point on a body spinning about the axis through the
+    // joint's origin (the rotation leaves the origin where the pivot put it).
+    data.J_world_tcp.block<3, 1>(0, col) =
+        a.cross(p_world_tcp - data.T_world_joint[i].translation());
+    data.J_world_tcp.block<3, 1>(3, col) = a;
+  }
+}
+
+}  // namespace handover::control
