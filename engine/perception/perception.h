@@ -35,6 +35,10 @@ struct Percept {
   /// The target's tracking point in the camera frame, time_dif and vision_status (000 Eq. 1).
   vision::VisionPacket packet;
   std::string reason;  ///< Why there is no target, when there is none.
+  /// Centre of the grasp area GA (000 Eq. 4) in the camera frame, at the nearest depth: where a
+  /// centred grip goes. Eq. 5's tracking point is GA's upper-left corner, a contact point, not
+  /// a place for the pad centre; the engine servos the tcp here when it is given.
+  std::optional<Eigen::Vector3d> p_camera_grasp_centre;
   /// Graspability of the target (000 Eq. 4): unknown when the detector cannot tell.
   std::optional<bool> graspable;
   /// Object's width across the closing direction, m, when measured.

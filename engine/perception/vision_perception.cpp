@@ -1,0 +1,417 @@
+#include "engine/perception/vision_perception.h"
+
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "engine/vision/skin/hand_point.h"
+#include "engine/vision/skin/skin_range.h"
+
+namespace handover::perception {
+
+using vision::VisionStatus;
+
+namespace {
+
+/// The database is loaded once, up front: a missing or broken one is a load-time error.
+std::shared_ptr<const vision::ObjectDatabase> loadDatabase(const std::filesystem::path& dir) {
+  return std::make_shared<const vision::ObjectDatabase>(vision::ObjectDatabase::load(dir));
+}
+
+std::string statusText(VisionStatus s) {
+  return std::string(vision::statusName(s));
+}
+
+}  // namespace
+
+VisionPerception::VisionPerception(const std::filesystem::path& object_db_dir,
+                                   const VisionPerceptionSettings& settings)
+    : settings_(settings),
+      database_(loadDatabase(object_db_dir)),
+      wrist_(settings.wrist),
+      skin_(settings.skin),
+      hand_(settings.hand),
+      surface_(database_, settings.surface),
+      body_(settings.body) {
+  const int k = 2 * std::max(0, settings_.exclude_grow_px) + 1;
+  grow_kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k));
+}
+
+void VisionPerception::reset() {
+  skin_.reset();
+  hand_.reset();
+  surface_.reset();
+  clock_.reset();
+  surface_agreeing_ = 0;
+  surface_target_id_ = -1;
+}
+
+const Percept& VisionPerception::perceive(const Request& request, const CameraFrame& frame) {
+  out_.stamp_s = frame.stamp_s;
+  out_.T_world_camera = frame.T_world_camera;
+  out_.packet.p_camera_target.setZero();
+  out_.packet.status = VisionStatus::Lost;
+  out_.packet.time_dif_s = clock_.tick(frame.stamp_s);  // 000 Eq. 1: every frame counts
+  out_.reason.clear();
+  out_.graspable.reset();
+  out_.p_camera_grasp_centre.reset();
+  out_.object_width_m.reset();
+  out_.fingers_in_grasp_area.reset();
+  out_.p_world_nearest_body.reset();
+  out_.frame_invalid = false;
+  source_.clear();
+  fingers_ = FingersInGraspArea{};
+  wrist_last_ = nullptr;
+  exclude_any_ = false;
+  cylinders_.clear();
+  arm_axis_.reset();
+  p_world_hand_seen_.reset();
+  if (request.goal != last_goal_) {  // a new target: no confirmation carries over
+    surface_agreeing_ = 0;
+    last_goal_ = request.goal;
+  }
+
+  // The frame first (every detector does the same; this names the problem once for the engine).
+  // The surface task can do without depth; everything else (and SF_body) needs it.
+  const bool needs_depth = request.goal != Goal::SurfaceObject;
+  std::string why =
+      vision::checkFrame(frame, needs_depth ? vision::FrameNeeds::Depth : vision::FrameNeeds::Rgb);
+  bool has_depth = false;
+  if (why.empty()) {
+    has_depth = vision::checkFrame(frame, vision::FrameNeeds::Depth).empty() &&
+                vision::sanitizeDepth(frame.depth_m, depth_) > 0;
+    if (needs_depth && !has_depth)
+      why = "depth has no valid reading";
+  }
+  if (!why.empty()) {
+    out_.frame_invalid = true;
+    out_.packet.status = VisionStatus::InvalidInput;
+    out_.reason = why;
+    return out_;
+  }
+  if (has_depth) {
+    exclude_.create(depth_.size());
+    exclude_.setTo(0);
+    hand_pixels_.create(depth_.size());
+    hand_pixels_.setTo(0);
+  }
+
+  switch (request.goal) {
+    case Goal::None:
+      out_.reason = "nothing requested";
+      break;
+    case Goal::CarriedObject:
+      carriedObject(request, frame);
+      break;
+    case Goal::LoadFreeHand:
+      loadFreeHand(request, frame);
+      break;
+    case Goal::SurfaceObject:
+      surfaceObject(request, frame);
+      break;
+  }
+  if (has_depth)
+    bodyCheck(frame, request.p_world_expected);
+  return out_;
+}
+
+void VisionPerception::setTarget(const Eigen::Vector3d& p_camera, VisionStatus status,
+                                 const std::string& source) {
+  out_.packet.p_camera_target = p_camera;
+  out_.packet.status = status;
+  out_.reason.clear();
+  source_ = source;
+}
+
+bool VisionPerception::nearerToExpected(
+    const Eigen::Vector3d& a_camera, const Eigen::Vector3d& b_camera,
+    const std::optional<Eigen::Vector3d>& p_world_expected) const {
+  if (!p_world_expected)
+    return false;
+  const Eigen::Isometry3d& T = out_.T_world_camera;
+  const double da = (T * a_camera - *p_world_expected).norm();
+  const double db = (T * b_camera - *p_world_expected).norm();
+  return da + settings_.prefer_expected_margin_m < db;
+}
+
+void VisionPerception::addHandPixels(const cv::Mat1b& mask) {
+  if (mask.size() != hand_pixels_.size())
+    return;
+  cv::bitwise_or(hand_pixels_, mask, hand_pixels_);
+}
+
+void VisionPerception::addToExclusion(const cv::Mat1b& mask, const CameraFrame& frame,
+                                      const Eigen::Vector3d& p_world_target) {
+  if (mask.size() != exclude_.size())
+    return;
+  const Eigen::Vector3d p_camera_target = frame.T_world_camera.inverse() * p_world_target;
+  const double r2 = settings_.target_extent_m * settings_.target_extent_m;
+  const CameraIntrinsics& K = frame.intrinsics;
+  for (int v = 0; v < mask.rows; ++v) {
+    const unsigned char* m = mask[v];
+    const float* z = depth_[v];
+    unsigned char* e = exclude_[v];
+    for (int u = 0; u < mask.cols; ++u) {
+      if (m[u] == 0 || e[u] != 0)
+        continue;
+      // No reading: nothing the body check would see there anyway; mark it (cheap and safe).
+      if (z[u] <= 0.f || (K.backproject(u, v, z[u]) - p_camera_target).squaredNorm() < r2)
+        e[u] = 255;
+    }
+  }
+  exclude_any_ = true;
+}
+
+void VisionPerception::excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame) {
+  if (w.packet.status != VisionStatus::HandOnly && w.packet.status != VisionStatus::ObjectSegmented)
+    return;
+  const Eigen::Isometry3d& T = frame.T_world_camera;
+  const Eigen::Vector3d p_world_point = T * w.packet.p_camera_target;
+  if (!p_world_hand_seen_)
+    p_world_hand_seen_ = p_world_point;
+  addToExclusion(w.object_mask, frame, p_world_point);
+  addToExclusion(w.hand_mask, frame, p_world_point);
+  addToExclusion(w.forearm_mask, frame, p_world_point);
+
+  // The forearm's axis in 3D: from the hand's middle through the centres of the forearm's
+  // cross-sections (half resolution), which may cover only its wrist end.
+  const std::vector<vision::ArmSection>& sections = wrist_.scanner().sections();
+  const int wrist = wrist_.wristSection(), begin = wrist_.scanner().forearmBegin();
+  if (wrist < 0 || begin < 0 || begin > wrist || wrist >= static_cast<int>(sections.size()))
+    return;
+  CameraIntrinsics K2 = frame.intrinsics;  // as the wrist model halves it
+  K2.fx /= 2;
+  K2.fy /= 2;
+  K2.cx = (K2.cx - 0.5) / 2;
+  K2.cy = (K2.cy - 0.5) / 2;
+  const auto centre = [&](const vision::ArmSection& a) {
+    const cv::Point2f c = a.centre();
+    return K2.backproject(c.x, c.y, a.depth_m);
+  };
+  Eigen::Vector3d forearm_mean = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int i = begin; i <= wrist; ++i) {
+    if (sections[i].depth_m > 0.0) {
+      forearm_mean += centre(sections[i]);
+      ++n;
+    }
+  }
+  const vision::HandPoint hand =
+      vision::handMiddlePoint(w.hand_mask, depth_, {0, 0}, frame.intrinsics, depths_);
+  if (n == 0 || !hand.valid || !(sections[wrist].depth_m > 0.0))
+    return;
+  forearm_mean /= n;
+  Eigen::Vector3d dir = forearm_mean - hand.p_camera;
+  if (dir.norm() < 0.01)
+    return;
+  dir.normalize();
+  const Eigen::Vector3d p_camera_wrist = centre(sections[wrist]);
+  arm_axis_ = ArmAxis3d{p_camera_wrist, dir};
+  ExcludedCylinder c;
+  c.p_world_begin = T * (p_camera_wrist - settings_.forearm_exclude_behind_wrist_m * dir);
+  c.p_world_end = T * (p_camera_wrist + settings_.forearm_exclude_length_m * dir);
+  c.radius_m = settings_.forearm_exclude_radius_m;
+  cylinders_.push_back(c);
+}
+
+void VisionPerception::excludeSkinArm(const CameraFrame& frame,
+                                      const Eigen::Vector3d& p_world_target) {
+  // The held-out forearm is bare skin (000 Fig. 4), and the detectors' masks stop at their
+  // depth band, short of the elbow: skin-coloured pixels (000 Eq. 2's general range) within
+  // the arm's reach of the target are the arm. Only called where colour has just worked.
+  cv::cvtColor(frame.bgr, hsv_, cv::COLOR_BGR2HSV);
+  const vision::SkinRange range = vision::generalSkinRange();
+  cv::inRange(hsv_, range.lo, range.hi, skin_pixels_);
+  addToExclusion(skin_pixels_, frame, p_world_target);
+}
+
+void VisionPerception::carriedObject(const Request& request, const CameraFrame& frame) {
+  const vision::WristDetection& w = wrist_.detect(frame);
+  wrist_last_ = &w;
+  const vision::CarriedObjectDetection* s = nullptr;
+  const bool w_ok = w.packet.status == VisionStatus::ObjectSegmented;
+  if ((settings_.skin_cross_check || !w_ok) &&
+      vision::checkFrame(frame, vision::FrameNeeds::RgbAndDepth).empty())
+    s = &skin_.detect(frame);
+  const bool s_ok = s != nullptr && s->packet.status == VisionStatus::ObjectSegmented;
+  const bool s_hand = s != nullptr && s->found();
+
+  // The arm is never the body, whether or not an object is found in its hand.
+  excludeWristArm(w, frame);
+  if (s_hand) {
+    const Eigen::Vector3d p_world_point = frame.T_world_camera * s->packet.p_camera_target;
+    if (!p_world_hand_seen_)
+      p_world_hand_seen_ = p_world_point;
+    addToExclusion(s->object_mask, frame, p_world_point);
+    addToExclusion(s->hand_mask, frame, p_world_point);
+    excludeSkinArm(frame, p_world_point);
+  }
+
+  // The wrist model is the primary (000 §3A: it does not depend on colour); skin replaces it
+  // when it fails, or when it is clearly nearer to where the target was believed to be.
+  const vision::GraspArea* grasp = nullptr;
+  if (w_ok && !(s_ok && nearerToExpected(s->packet.p_camera_target, w.packet.p_camera_target,
+                                         request.p_world_expected))) {
+    setTarget(w.packet.p_camera_target, VisionStatus::ObjectSegmented, "wrist");
+    grasp = &w.grasp;
+  } else if (s_ok) {
+    setTarget(s->packet.p_camera_target, VisionStatus::ObjectSegmented, "skin");
+    grasp = &s->grasp;
+  } else {
+    out_.reason =
+        "no carried object: wrist model " + statusText(w.packet.status) + " (" + w.reason + ")";
+    if (s != nullptr)
+      out_.reason += "; skin " + statusText(s->packet.status) + " (" + s->reason + ")";
+    return;
+  }
+
+  // Eq. 4: graspable, and the width that decided it (the band's when there is one).
+  out_.graspable = grasp->graspable;
+  const double width = grasp->graspable ? grasp->width_m : grasp->object_width_m;
+  if (width > 0.0)
+    out_.object_width_m = width;
+
+  // SF_hand: the fingers of both detectors' hands (the skin mask only where colour worked).
+  if (w.found())
+    addHandPixels(w.hand_mask);
+  if (s_ok)
+    addHandPixels(s->hand_mask);
+  const Eigen::Vector3d p_camera_grip(grasp->p_camera_centre.x(), grasp->p_camera_centre.y(),
+                                      grasp->p_camera_nearest.z());
+  if (grasp->p_camera_centre.z() > 0.0)
+    out_.p_camera_grasp_centre = p_camera_grip;
+  fingers_ = checkFingersInGraspArea(*grasp, p_camera_grip, hand_pixels_, depth_, frame.intrinsics,
+                                     settings_.fingers);
+  if (fingers_.known)
+    out_.fingers_in_grasp_area = fingers_.fingers;
+}
+
+void VisionPerception::loadFreeHand(const Request& request, const CameraFrame& frame) {
+  // Both run: skin gives the open palm (002), the wrist model the hand where colour fails and
+  // the forearm, which the body check must not take for the body.
+  const vision::WristDetection& w = wrist_.detect(frame);
+  wrist_last_ = &w;
+  excludeWristArm(w, frame);
+  const vision::HandDetection* h = nullptr;
+  if (vision::checkFrame(frame, vision::FrameNeeds::RgbAndDepth).empty())
+    h = &hand_.detect(frame);
+  const bool h_ok = h != nullptr && h->packet.status == VisionStatus::HandOnly;
+  // The wrist model's hand: the middle of what lies beyond its wrist at its median depth (as
+  // the skin detector's palm point). The hand to receive is empty by the task's premise, so
+  // an "object" the wrist model splits off is a part of the hand.
+  vision::HandPoint wp;
+  if (w.packet.status == VisionStatus::HandOnly ||
+      w.packet.status == VisionStatus::ObjectSegmented) {
+    if (w.packet.status == VisionStatus::ObjectSegmented)
+      cv::bitwise_or(w.hand_mask, w.object_mask, hand_pixels_);
+    else
+      w.hand_mask.copyTo(hand_pixels_);
+    wp = vision::handMiddlePoint(hand_pixels_, depth_, {0, 0}, frame.intrinsics, depths_);
+  }
+  // Skin colour finds the nearest skin: with a glove that is the bare forearm. Where the wrist
+  // model found the arm, a "palm" on the elbow's side of its wrist is refused.
+  bool h_on_forearm = false;
+  if (h_ok && arm_axis_) {
+    const double along =
+        (h->packet.p_camera_target - arm_axis_->p_camera_wrist).dot(arm_axis_->dir_camera_to_elbow);
+    h_on_forearm = along > settings_.max_palm_behind_wrist_m;
+  }
+
+  if (h_ok && !h_on_forearm &&
+      !(wp.valid &&
+        nearerToExpected(wp.p_camera, h->packet.p_camera_target, request.p_world_expected))) {
+    setTarget(h->packet.p_camera_target, VisionStatus::HandOnly, "skin");
+  } else if (wp.valid) {
+    setTarget(wp.p_camera, VisionStatus::HandOnly, "wrist");
+  } else {
+    out_.reason =
+        "no load-free hand: wrist model " + statusText(w.packet.status) + " (" + w.reason + ")";
+    if (h != nullptr)
+      out_.reason += "; skin " + statusText(h->packet.status) + " (" + h->reason + ")";
+    if (h_on_forearm)
+      out_.reason += "; skin's hand lies on the forearm";
+    return;
+  }
+  if (h_ok && !h_on_forearm) {
+    const Eigen::Vector3d p_world_hand = frame.T_world_camera * h->packet.p_camera_target;
+    addToExclusion(h->hand_mask, frame, p_world_hand);
+    excludeSkinArm(frame, p_world_hand);
+  }
+}
+
+void VisionPerception::surfaceObject(const Request& request, const CameraFrame& frame) {
+  if (request.object_id < 0) {
+    out_.reason = "no object id requested";
+    return;
+  }
+  if (request.object_id != surface_target_id_) {
+    surface_target_id_ = request.object_id;
+    surface_agreeing_ = 0;
+    try {
+      surface_.setTarget(std::to_string(request.object_id));
+    } catch (const std::invalid_argument&) {
+      surface_.reset();
+    }
+  }
+  const vision::ObjectEntry* entry = database_->find(std::to_string(request.object_id));
+  if (entry == nullptr) {
+    out_.reason = "object " + std::to_string(request.object_id) + " is not in the database";
+    return;
+  }
+  const vision::SurfaceDetection& d = surface_.detect(frame);
+  if (d.packet.status != VisionStatus::ObjectOnSurface || !d.has_position ||
+      d.object_id != request.object_id) {
+    surface_agreeing_ = 0;
+    out_.reason = "surface object " + std::to_string(request.object_id) + ": " +
+                  statusText(d.packet.status) + " (" + d.reason + ")";
+    return;
+  }
+  const Eigen::Vector3d p_world = frame.T_world_camera * d.p_camera_centre;
+  if (request.p_world_expected &&
+      (p_world - *request.p_world_expected).norm() > settings_.surface_expected_gate_m) {
+    surface_agreeing_ = 0;
+    out_.reason = "surface hit ignored: too far from the expected place";
+    return;
+  }
+  const bool agrees = surface_agreeing_ > 0 &&
+                      (p_world - p_world_surface_last_).norm() <= settings_.surface_agree_m;
+  surface_agreeing_ = agrees ? surface_agreeing_ + 1 : 1;
+  p_world_surface_last_ = p_world;
+  if (!depth_.empty() && d.mask.size() == depth_.size())
+    addToExclusion(d.mask, frame, p_world);
+  if (surface_agreeing_ < settings_.surface_confirm_frames) {
+    out_.reason = "surface hit not yet confirmed (" + std::to_string(surface_agreeing_) + " of " +
+                  std::to_string(settings_.surface_confirm_frames) + " agreeing frames)";
+    return;
+  }
+  setTarget(d.p_camera_centre, VisionStatus::ObjectOnSurface, "surface");
+  // Eq. 4 on the object's visible outline (common to both tasks, 000 Fig. 3 and 7).
+  if (!depth_.empty() && d.mask.size() == depth_.size()) {
+    const vision::GraspArea ga = vision::measureGraspArea(d.mask, depth_, frame.intrinsics,
+                                                          settings_.wrist.gripper, grasp_ws_);
+    if (ga.object_width_m > 0.0) {
+      out_.graspable = ga.graspable;
+      out_.object_width_m = ga.graspable ? ga.width_m : ga.object_width_m;
+    }
+  }
+}
+
+void VisionPerception::bodyCheck(const CameraFrame& frame,
+                                 const std::optional<Eigen::Vector3d>& p_world_expected) {
+  // The handover zone sits on the target seen now, else where it was believed to be.
+  std::optional<Eigen::Vector3d> centre = p_world_expected;
+  if (p_world_hand_seen_)
+    centre = p_world_hand_seen_;
+  if (vision::hasTarget(out_.packet.status))
+    centre = frame.T_world_camera * out_.packet.p_camera_target;
+  const cv::Mat1b* exclude = nullptr;
+  if (exclude_any_) {
+    cv::dilate(exclude_, exclude_grown_, grow_kernel_);
+    exclude = &exclude_grown_;
+  }
+  const BodyProximity& b = body_.find(depth_, frame.intrinsics, frame.T_world_camera, centre,
+                                      exclude != nullptr ? *exclude : cv::Mat1b(), cylinders_);
+  if (b.found)
+    out_.p_world_nearest_body = b.p_world;
+}
+
+}  // namespace handover::perception

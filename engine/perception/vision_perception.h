@@ -1,0 +1,158 @@
+#pragma once
+// The engine's Perception in `vision` mode: the vision detectors behind one call per camera
+// frame, chosen by what the phase wants found (000 §3A–D):
+//  - CarriedObject (from-human): the wrist model (000 Eq. 3) first — depth only, so it works
+//    with gloves and in darkness —, skin colour (000 Eq. 2) as the cross-check and fallback;
+//    graspability and width from the grasp area (Eq. 4), the tracking point of Eq. 5, and
+//    SF_hand's fingers-in-grasp-area cue from both detectors' hand masks;
+//  - LoadFreeHand (to-human delivery): the skin detector's open palm (002), else the wrist
+//    model's hand (its mask's middle point) when colour fails (dark, gloves);
+//  - SurfaceObject (to-human pick): the SIFT detector on the object database, for
+//    request.object_id only; since a single view is right only about half the time
+//    (docs/vision.md), a hit is reported once a few consecutive hits agree in the world;
+//  - None: nothing is looked for.
+// Whatever the goal, SF_body's nearest body point (000 §3D) comes from the depth map with the
+// target's masks and zone excluded.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/perception/body_proximity.h"
+#include "engine/perception/fingers_in_grasp_area.h"
+#include "engine/perception/perception.h"
+#include "engine/vision/frame_check.h"
+#include "engine/vision/skin/load_free_hand_detector.h"
+#include "engine/vision/skin/skin_carried_object_detector.h"
+#include "engine/vision/surface/object_database.h"
+#include "engine/vision/surface/resource_dir.h"
+#include "engine/vision/surface/surface_object_detector.h"
+#include "engine/vision/wrist/wrist_model_detector.h"
+
+namespace handover::perception {
+
+struct VisionPerceptionSettings {
+  vision::WristParams wrist;
+  vision::SkinParams skin;
+  vision::LoadFreeHandParams hand;
+  vision::SurfaceParams surface;
+  BodyProximityParams body;
+  FingersInGraspAreaParams fingers;
+  /// Run skin colour beside the wrist model on carried objects (its mask also shows fingers).
+  bool skin_cross_check = true;
+  /// Consecutive surface hits that must agree before one is reported (surface detection is
+  /// right in ~45 % of single views, its wrong reports scattered: docs/vision.md).
+  int surface_confirm_frames = 3;
+  /// ...agree = their world positions lie within this of the previous hit's.
+  double surface_agree_m = 0.02;
+  /// With request.p_world_expected: surface hits farther than this from it are not counted
+  /// (a table object stays where it was seen); carried-object and hand candidates are only
+  /// ranked by their distance to it (a hand may jump, 000 Fig. 9).
+  double surface_expected_gate_m = 0.25;
+  /// The target's masks are grown by this many pixels before the body check excludes them:
+  /// silhouette edges carry mixed and noisy depth readings.
+  int exclude_grow_px = 4;
+  /// Mask pixels count as the target's only within this of its point: the forearm (27 cm) and
+  /// the hand reach 40 cm from a held object, the torso stands ~27 cm behind it.
+  double target_extent_m = 0.40;
+  /// A second detector's candidate replaces the primary one only when it is this much nearer
+  /// to request.p_world_expected.
+  double prefer_expected_margin_m = 0.05;
+  /// Skin's palm is refused when it lies this far on the elbow's side of the wrist model's
+  /// wrist (with a glove the nearest skin is the bare forearm, its middle 15 cm from the palm's;
+  /// the wrist model places its wrist within a few centimetres).
+  double max_palm_behind_wrist_m = 0.06;
+  /// The held-out forearm excluded from the body check beyond the wrist model's masks: a
+  /// cylinder from the wrist toward the elbow. Its length stops short of the elbow (the
+  /// forearm is 27 cm, sim/scenario/human_geometry.h; 000's subjects alike), where the upper
+  /// arm — the body — begins; its radius is a forearm's (≤ 5 cm) plus depth noise.
+  double forearm_exclude_length_m = 0.24;
+  double forearm_exclude_radius_m = 0.06;
+  /// ...and this far back over the wrist toward the hand.
+  double forearm_exclude_behind_wrist_m = 0.04;
+};
+
+class VisionPerception : public Perception {
+ public:
+  /// Loads the object database from `object_db_dir`: throws std::runtime_error naming the file
+  /// when it is missing or broken, as the skin detectors do when the face cascade is missing.
+  explicit VisionPerception(
+      const std::filesystem::path& object_db_dir = vision::defaultObjectDbDir(),
+      const VisionPerceptionSettings& settings = {});
+
+  const Percept& perceive(const Request& request, const CameraFrame& frame) override;
+  void reset() override;
+
+  const VisionPerceptionSettings& settings() const { return settings_; }
+  /// What the last frame's detectors gave (tests, diagnostics).
+  /// The wrist model's result on the last frame, or nullptr when it did not run.
+  const vision::WristDetection* wristDetection() const { return wrist_last_; }
+  const FingersInGraspArea& fingersCheck() const { return fingers_; }
+  const BodyProximity& bodyProximity() const { return body_.last(); }
+  /// Which detector the last percept's target came from ("wrist", "skin", "surface", "").
+  const std::string& source() const { return source_; }
+
+ private:
+  void carriedObject(const Request& request, const CameraFrame& frame);
+  void loadFreeHand(const Request& request, const CameraFrame& frame);
+  void surfaceObject(const Request& request, const CameraFrame& frame);
+  void bodyCheck(const CameraFrame& frame, const std::optional<Eigen::Vector3d>& p_world_expected);
+  void setTarget(const Eigen::Vector3d& p_camera, vision::VisionStatus status,
+                 const std::string& source);
+  /// Marks the mask's pixels as the target's for the body check, those within reach of the
+  /// target's world point only (a wrong mask must not hide the torso).
+  void addToExclusion(const cv::Mat1b& mask, const CameraFrame& frame,
+                      const Eigen::Vector3d& p_world_target);
+  void addHandPixels(const cv::Mat1b& mask);
+  /// Skin-coloured pixels within reach of the target: the bare forearm up to the elbow.
+  void excludeSkinArm(const CameraFrame& frame, const Eigen::Vector3d& p_world_target);
+  /// The wrist model's hand, object and forearm masks and its forearm cylinder, when it found
+  /// an arm with a hand (whatever the goal: the arm is never the body).
+  void excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame);
+  /// Ranks two candidate camera-frame points by their distance to the expected world point.
+  bool nearerToExpected(const Eigen::Vector3d& a_camera, const Eigen::Vector3d& b_camera,
+                        const std::optional<Eigen::Vector3d>& p_world_expected) const;
+
+  VisionPerceptionSettings settings_;
+  std::shared_ptr<const vision::ObjectDatabase> database_;
+  vision::WristModelDetector wrist_;
+  vision::SkinCarriedObjectDetector skin_;
+  vision::LoadFreeHandDetector hand_;
+  vision::SurfaceObjectDetector surface_;
+  BodyProximityFinder body_;
+
+  Percept out_;
+  vision::FrameClock clock_;
+  Goal last_goal_ = Goal::None;
+  int surface_target_id_ = -1;
+  std::string source_;
+  FingersInGraspArea fingers_;
+
+  // Surface confirmation: consecutive hits agreeing in the world.
+  int surface_agreeing_ = 0;
+  Eigen::Vector3d p_world_surface_last_ = Eigen::Vector3d::Zero();
+
+  // Per-frame buffers.
+  cv::Mat1f depth_;
+  cv::Mat1b hand_pixels_;  // union of the detectors' hand masks (SF_hand)
+  cv::Mat1b exclude_;      // the target's pixels (SF_body)
+  cv::Mat1b exclude_grown_;
+  cv::Mat grow_kernel_;
+  cv::Mat hsv_;
+  cv::Mat1b skin_pixels_;
+  std::vector<float> depths_;
+  std::vector<ExcludedCylinder> cylinders_;
+  struct ArmAxis3d {
+    Eigen::Vector3d p_camera_wrist;
+    Eigen::Vector3d dir_camera_to_elbow;
+  };
+  std::optional<ArmAxis3d> arm_axis_;                 // the wrist model's forearm on this frame
+  std::optional<Eigen::Vector3d> p_world_hand_seen_;  // a hand seen this frame (zone centre)
+  vision::GraspAreaWorkspace grasp_ws_;
+  bool exclude_any_ = false;
+  const vision::WristDetection* wrist_last_ = nullptr;
+};
+
+}  // namespace handover::perception
