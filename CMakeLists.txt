@@ -51,5 +51,6 @@ enable_testing()
 
 add_subdirectory(engine)
 add_subdirectory(sim)
+add_subdirectory(runner)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -17,14 +17,14 @@ namespace handover {
 /// Faults a robot controller reports; bit flags so a wire format can carry them as one word.
 enum RobotFault : std::uint32_t {
   kFaultNone = 0,
-  kFaultJointLimit = 1u << 0,      ///< A joint reached a limit and was stopped there.
-  kFaultSensorSaturated = 1u << 1, ///< The wrist sensor is at its range.
-  kFaultProtectiveStop = 1u << 2,  ///< The controller holds in a protective stop.
+  kFaultJointLimit = 1u << 0,       ///< A joint reached a limit and was stopped there.
+  kFaultSensorSaturated = 1u << 1,  ///< The wrist sensor is at its range.
+  kFaultProtectiveStop = 1u << 2,   ///< The controller holds in a protective stop.
 };
 
 /// One sample of the robot's state, as its controller reports it.
 struct RobotState {
-  double stamp_s = 0.0;  ///< When the controller sampled it.
+  double stamp_s = 0.0;            ///< When the controller sampled it.
   Vector6d q = Vector6d::Zero();   ///< Joint positions, rad.
   Vector6d qd = Vector6d::Zero();  ///< Joint velocities, rad/s.
   /// Tcp pose by the robot controller's own kinematics (its calibration, not the truth).
@@ -42,8 +42,8 @@ struct RobotState {
 struct MotionCommand {
   enum class Kind { Hold, JointVelocity, TcpTwist };
   Kind kind = Kind::Hold;
-  Vector6d qd = Vector6d::Zero();       ///< rad/s, for JointVelocity.
-  Twist twist_world = Twist::Zero();    ///< [v; ω] of the tcp in world, for TcpTwist.
+  Vector6d qd = Vector6d::Zero();     ///< rad/s, for JointVelocity.
+  Twist twist_world = Twist::Zero();  ///< [v; ω] of the tcp in world, for TcpTwist.
   static MotionCommand hold() { return {}; }
   static MotionCommand jointVelocity(const Vector6d& qd) {
     MotionCommand c;
@@ -54,8 +54,8 @@ struct MotionCommand {
 };
 
 struct GripperCommand {
-  double width_m = 0.1;  ///< Target pad distance; below the object's width to grasp it.
-  double force_n = 20.0; ///< Most clamping force per finger.
+  double width_m = 0.1;   ///< Target pad distance; below the object's width to grasp it.
+  double force_n = 20.0;  ///< Most clamping force per finger.
 };
 
 /// A camera frame with the camera pose the robot's own kinematics gave at exposure.

@@ -1,0 +1,17 @@
+# Task phases of both flows (000 Fig. 3) and the engine that runs them on a handed clock.
+add_library(handover_task STATIC
+  engine.cpp engine.h
+  engine_events.h
+  engine_settings.h
+  phase.h
+  phase_geometry.h
+  phases.h
+  phases_common.cpp phases_common.h
+  phases_from_human.cpp
+  phases_safe_end.cpp
+  phases_to_human.cpp
+  task_spec.h
+  workcell.cpp workcell.h
+)
+target_link_libraries(handover_task PUBLIC handover_control handover_safety handover_vision_tracking
+  handover_engine Qt6::Core)

@@ -1,0 +1,77 @@
+#pragma once
+// Every threshold and gain of the engine in one place, with the paper's value as the default
+// and the paper named where it comes from (DESIGN.md: "Thresholds and gains live in one
+// settings structure").
+
+#include "engine/control/admittance.h"
+#include "engine/control/close_trigger.h"
+#include "engine/control/hand_stability.h"
+#include "engine/control/servo.h"
+#include "engine/control/step_zones.h"
+#include "engine/control/tap_detector.h"
+#include "engine/control/wrist_force.h"
+#include "engine/safety/safety_settings.h"
+#include "engine/vision/tracking/target_tracker.h"
+
+namespace handover::task {
+
+struct PhaseTimeouts {
+  double find_s = 20.0;      ///< Finding the target (object on the table, hand or object held out).
+  double track_s = 30.0;     ///< Tracking until the hand is stable and centred.
+  double approach_s = 10.0;  ///< Approach in z to the grasp.
+  double grasp_s = 3.0;      ///< Closing and feeling the grip.
+  double interact_s =
+      20.0;  ///< Waiting for the human to let go / to take (never-releases ends here).
+  double transport_s = 20.0;
+  double home_s = 15.0;
+};
+
+struct EngineSettings {
+  EngineSettings() {
+    // Our home pose has the camera ~0.50 m from a standing giver's torso (the human stands
+    // 1.1 m from the base): SF_body's camera limit sits just inside that.
+    safety.body_limit_from_camera_m = 0.45;
+    // 003 §IV-C's "stationary at the target": at the target within the 004 §VI-A 5 mm, not
+    // merely slow near it (the separation monitor slows the final approach near the body).
+    close.at_target_m = 0.006;
+  }
+  /// The engine's control cycle. 004 §VII runs its servo at 30 Hz and BHR-02 at 3 ms; ours is
+  /// 4 ms so force reacts within a few ms while vision arrives at 30 Hz.
+  double control_period_s = 0.004;
+  /// Frame arrival → percept usable: the detectors' time (docs/vision.md, ~5–80 ms), modelled
+  /// so the lock-step simulation sees vision as late as a real robot does.
+  double vision_processing_s = 0.03;
+
+  control::ServoSettings servo;
+  control::StepZoneSettings zones;
+  control::ApproachSettings approach;
+  control::HandStabilitySettings stability;
+  control::WristForceSettings wrist_force;
+  control::AdmittanceSettings admittance;
+  control::CloseTriggerSettings close;
+  control::TapDetectorSettings tap;
+  vision::TargetTrackerParams tracker;
+  safety::SafetySettings safety;
+  PhaseTimeouts timeouts;
+
+  double table_top_z_m = 0.50;  ///< The workcell's table (Workcell::table_top_z_m).
+  double grip_force_n = 20.0;   ///< Clamping force per finger.
+  double open_width_m = 0.10;   ///< Fully open.
+  /// Distance in front of the target the tcp keeps while tracking (000 §3C safety distance):
+  /// the camera then sees the target at ≥ 0.45 m, beyond the Kinect's 0.4 m minimum.
+  double tracking_standoff_m = 0.40;
+  double approach_speed_m_s = 0.10;  ///< Final approach toward the human.
+  /// Final approach's α (004 Eq. 2): reaches the 5 mm of 004 §VI-A within ~1 s even when the
+  /// separation monitor scales the speed to a quarter.
+  double approach_gain_1_s = 6.0;
+  double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
+  /// To-human: the pull the human must apply before the robot lets go (000 §3E "desired force").
+  double release_pull_n = 6.0;
+  /// From-human: the gentle pull that tells whether the human still holds (see interaction).
+  double release_probe_speed_m_s = 0.03;
+  /// Horizontal force below which the object is free once the probe has moved this far.
+  double release_free_force_n = 0.6;
+  double release_probe_travel_m = 0.02;
+};
+
+}  // namespace handover::task

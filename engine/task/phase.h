@@ -1,0 +1,114 @@
+#pragma once
+// A task phase with an explicit lifecycle (BehaviorTree.CPP's StatefulActionNode): onStart when
+// entered, onRunning every control cycle until it returns Success or Failure, onHalted when it
+// is left for any reason (done, time-out, cancel, safety trip). A phase never sees the robot:
+// it reads PhaseInputs and writes a PhaseCommand, which the engine passes through the safety
+// guard — so no phase can bypass the monitors.
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+
+#include "engine/control/arm_model.h"
+#include "engine/control/wrist_force.h"
+#include "engine/perception/perception.h"
+#include "engine/robot/robot_link.h"
+#include "engine/task/engine_settings.h"
+#include "engine/task/task_spec.h"
+
+namespace handover::task {
+
+/// The engine's belief about the target, refreshed at the camera rate.
+struct TargetView {
+  bool seen = false;     ///< Vision saw it in the newest percept.
+  bool tracked = false;  ///< Seen, or degraded but still trusted (004 §VI-A).
+  double degraded_for_s = 0.0;
+  double speed_scale = 0.0;  ///< From the tracker: 1 seen, 0.3 degraded, 0 lost.
+  Eigen::Vector3d p_world = Eigen::Vector3d::Zero();  ///< Where a centred grip goes.
+  /// Mean of the last sightings (~0.3 s): a still hand's position without the per-frame noise
+  /// of vision; what the blind approach aims at.
+  Eigen::Vector3d p_world_mean = Eigen::Vector3d::Zero();
+  double stamp_s = -1.0;  ///< Exposure time of the newest percept with the target.
+  std::optional<bool> graspable;
+  std::optional<double> object_width_m;
+  bool fingers_in_grasp_area = false;  ///< Seen in any of the recent percepts (latched a while).
+};
+
+/// What the robot holds and where things are, shared by the phases of one episode.
+struct Blackboard {
+  Eigen::Isometry3d T_world_home = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d p_world_grasp = Eigen::Vector3d::Zero();  ///< Frozen for the blind approach.
+  Eigen::Vector3d p_world_object_pick = Eigen::Vector3d::Zero();
+  double pick_yaw_rad = 0.0;
+  bool holding = false;          ///< The gripper holds the object.
+  bool human_holds_too = false;  ///< From-human between grip and release: never pull it away.
+  std::optional<double> grasp_error_m;  ///< Engine's estimate, tcp to target when closing.
+  std::optional<double> grasp_closed_s;
+};
+
+struct PhaseInputs {
+  double now_s = 0.0;
+  double in_phase_s = 0.0;
+  double dt_s = 0.0;
+  const RobotState* state = nullptr;
+  const control::ArmData* arm = nullptr;  ///< Engine model at state.q (FK + Jacobian).
+  Wrench f_ext_world = Wrench::Zero();    ///< Tared, gravity-compensated, filtered.
+  const TargetView* target = nullptr;
+  const std::optional<Skeleton>* skeleton = nullptr;
+};
+
+/// What a phase asks for this cycle. Motion defaults to holding still.
+struct PhaseCommand {
+  enum class Motion { Hold, Twist, Pose };
+  Motion motion = Motion::Hold;
+  Twist twist_world = Twist::Zero();
+  Eigen::Isometry3d T_world_goal = Eigen::Isometry3d::Identity();
+  double max_speed_m_s = 0.25;  ///< For Pose: the linear speed cap.
+  /// For Pose: the proportional gain α of 004 Eq. 2 if not the servo's default (the final
+  /// approach wants a stiffer one so it does not creep the last millimetres).
+  std::optional<double> gain_1_s;
+  std::optional<GripperCommand> gripper;
+  perception::Request perception;
+  // What the safety monitors must know about this motion (safety_settings.h).
+  bool near_human = false;      ///< Working in the handover zone.
+  bool about_to_close = false;  ///< SF_hand guards the close.
+  bool expect_contact = false;  ///< Pushing on purpose (table, palm): not an obstacle.
+  bool needs_vision = false;    ///< Vision loss matters (tracking).
+  bool retreat = false;         ///< Moving away from the human (allowed after a trip).
+};
+
+struct PhaseResult {
+  enum class Status { Running, Success, Failure };
+  Status status = Status::Running;
+  std::string failure;  ///< DESIGN.md outcome name on Failure.
+  std::string detail;   ///< Human-readable why.
+  static PhaseResult running() { return {}; }
+  static PhaseResult success() { return {Status::Success, {}, {}}; }
+  static PhaseResult failed(std::string failure, std::string detail) {
+    return {Status::Failure, std::move(failure), std::move(detail)};
+  }
+};
+
+struct PhaseContext {
+  const EngineSettings& settings;
+  const control::ArmModel& model;
+  const TaskSpec& task;
+  Blackboard& board;
+  control::WristForceEstimator& force;
+};
+
+class Phase {
+ public:
+  virtual ~Phase() = default;
+  virtual const char* name() const = 0;
+  /// Spoken on entry (an English source string, context "Announcement"), or nullptr.
+  virtual const char* announcement() const { return nullptr; }
+  virtual double timeout_s(const PhaseTimeouts& t) const = 0;
+  /// The outcome a time-out means here.
+  virtual const char* timeoutFailure() const { return "timeout"; }
+  virtual void onStart(PhaseContext&, const PhaseInputs&) {}
+  virtual PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) = 0;
+  virtual void onHalted(PhaseContext&) {}
+};
+
+}  // namespace handover::task

@@ -1,0 +1,48 @@
+#pragma once
+// Small geometric helpers the phases share: tool orientations and pose errors.
+
+#include <Eigen/Geometry>
+
+#include "engine/control/arm_model.h"
+
+namespace handover::task {
+
+/// How far past the object's near face the pad centre (tcp) goes: the pads bear on the front
+/// 4 of their 5 cm (000 Eq. 4's Grip_height), centred.
+inline constexpr double kGraspDepthM = 0.02;
+
+inline Eigen::Isometry3d makePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = p;
+  return T;
+}
+
+/// The home orientation turned about world z by `yaw_rad` and pitched down by `pitch_rad`.
+inline Eigen::Matrix3d turnedTool(const Eigen::Matrix3d& R_world_home, double yaw_rad,
+                                  double pitch_rad = 0.0) {
+  return (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()))
+             .toRotationMatrix() *
+         R_world_home;
+}
+
+inline double positionError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.translation() - b.translation()).norm();
+}
+
+inline double angleError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle();
+}
+
+inline bool reached(const Eigen::Isometry3d& T, const Eigen::Isometry3d& goal, double tol_m,
+                    double tol_rad = 0.05) {
+  return positionError(T, goal) < tol_m && angleError(T, goal) < tol_rad;
+}
+
+/// The target's position in the current camera frame, through the engine's model.
+inline Eigen::Vector3d inCamera(const control::ArmData& arm, const Eigen::Vector3d& p_world) {
+  return arm.T_world_camera.inverse() * p_world;
+}
+
+}  // namespace handover::task

@@ -1,0 +1,194 @@
+#include "engine/task/phases_common.h"
+
+#include <algorithm>
+
+#include "engine/control/servo.h"
+#include "engine/control/step_zones.h"
+
+namespace handover::task {
+
+double tcpSpeed(const PhaseInputs& in) {
+  return (in.arm->J_world_tcp * in.state->qd).head<3>().norm();
+}
+
+// --- FindTargetPhase ------------------------------------------------------------------------
+
+Eigen::Isometry3d watchPose(const PhaseContext& ctx, const PhaseInputs&) {
+  return makePose(ctx.board.T_world_home.linear(), Eigen::Vector3d(0.25, 0.08, 0.88));
+}
+
+Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs&) {
+  Eigen::Isometry3d T = ctx.board.T_world_home;
+  T.translation().z() += 0.30;
+  return T;
+}
+
+void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
+  T_world_view_ = view_(ctx, in);
+  sightings_ = 0;
+  last_stamp_s_ = -1.0;
+}
+
+PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
+                                       PhaseCommand& out) {
+  out.perception.goal = goal_;
+  out.perception.object_id = ctx.task.object.id;
+  out.motion = PhaseCommand::Motion::Pose;
+  out.T_world_goal = T_world_view_;
+  out.max_speed_m_s = ctx.settings.transport_speed_m_s;
+  const TargetView& target = *in.target;
+  if (target.seen && target.stamp_s > last_stamp_s_) {
+    last_stamp_s_ = target.stamp_s;
+    ++sightings_;
+  }
+  // Three sightings in a row: one frame's false match (docs/vision.md) is not a target.
+  if (!target.tracked)
+    sightings_ = 0;
+  if (sightings_ >= 3) {
+    if (target.graspable && !*target.graspable)
+      return PhaseResult::failed("not_graspable",
+                                 "the object is wider than the gripper or too low for its pads");
+    return PhaseResult::success();
+  }
+  return PhaseResult::running();
+}
+
+// --- TrackPhase -----------------------------------------------------------------------------
+
+void TrackPhase::onStart(PhaseContext& ctx, const PhaseInputs&) {
+  stability_ = control::HandStability(ctx.settings.stability);
+  last_stamp_s_ = -1.0;
+  centred_cycles_ = 0;
+}
+
+PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  const TargetView& target = *in.target;
+  out.perception.goal = goal_;
+  out.perception.object_id = ctx.task.object.id;
+  out.needs_vision = true;
+  out.near_human = true;
+  if (!target.tracked) {
+    stability_.reset();
+    centred_cycles_ = 0;
+    out.perception.p_world_expected.reset();
+    return PhaseResult::running();  // hold; the vision-loss monitor decides when to give up
+  }
+  out.perception.p_world_expected = target.p_world;
+  if (target.seen && target.stamp_s > last_stamp_s_) {
+    last_stamp_s_ = target.stamp_s;
+    stability_.update(target.stamp_s, target.p_world);
+  }
+  // Where the target sits in the camera when the tcp is at its goal (tool at home orientation).
+  const control::ArmModel& model = ctx.model;
+  const Eigen::Matrix3d& R_world_tool = ctx.board.T_world_home.linear();
+  const Eigen::Isometry3d T_camera_tcp = model.T_flange_camera.inverse() * model.T_flange_tcp;
+  control::ApproachSettings approach = ctx.settings.approach;
+  approach.p_camera_at_grasp = T_camera_tcp * (R_world_tool.transpose() * -offset_(ctx, in));
+  approach.safety_distance_m = ctx.settings.tracking_standoff_m;
+  const control::ApproachCommand step = control::approachStep(
+      ctx.settings.zones, approach, inCamera(*in.arm, target.p_world), /*hand_stable=*/false);
+
+  out.motion = PhaseCommand::Motion::Twist;
+  out.twist_world.head<3>() =
+      in.arm->T_world_camera.linear() * step.v_camera * std::clamp(target.speed_scale, 0.0, 1.0);
+  // Keep the tool's orientation: only its position follows the hand.
+  const Twist hold = control::poseErrorTwist(
+      in.arm->T_world_tcp, makePose(R_world_tool, in.arm->T_world_tcp.translation()),
+      ctx.settings.servo, 1.0);
+  out.twist_world.tail<3>() = hold.tail<3>();
+
+  const bool centred = step.zone_xy == 0 && std::abs(step.error_z_m) < 0.03;
+  centred_cycles_ = centred ? centred_cycles_ + 1 : 0;
+  // 000 §3C: approach only once the hand "doesn't move anymore" and the robot tracks it.
+  if (stability_.stable() && centred_cycles_ * in.dt_s > 0.2 && target.seen)
+    return PhaseResult::success();
+  return PhaseResult::running();
+}
+
+// --- ApproachPhase --------------------------------------------------------------------------
+
+void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
+  ctx.board.p_world_grasp = in.target->p_world_mean;
+  trigger_ = control::CloseTrigger(ctx.settings.close);
+}
+
+PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  const TargetView& target = *in.target;
+  out.perception.goal = goal_;
+  out.near_human = true;
+  // While the camera still sees the target (beyond its minimum range) a slow drift is followed.
+  if (target.seen)
+    ctx.board.p_world_grasp = target.p_world_mean;
+  const Eigen::Isometry3d goal =
+      makePose(ctx.board.T_world_home.linear(), ctx.board.p_world_grasp + offset_(ctx, in));
+  const double distance = positionError(in.arm->T_world_tcp, goal);
+  out.motion = PhaseCommand::Motion::Pose;
+  out.T_world_goal = goal;
+  out.max_speed_m_s = ctx.settings.approach_speed_m_s;
+  out.gain_1_s = ctx.settings.approach_gain_1_s;
+  out.about_to_close = !to_palm_ && distance < 0.04;
+  if (to_palm_)
+    return distance < 0.004 ? PhaseResult::success() : PhaseResult::running();
+  // 003 §IV-C: force into the palm (the object pushes back along the tool axis), or still at
+  // the target for 0.5 s.
+  const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
+  const double palm_force = -in.f_ext_world.head<3>().dot(tool_z);
+  if (trigger_.update(in.now_s, palm_force, tcpSpeed(in), distance) != control::CloseReason::None ||
+      distance < 0.003) {
+    ctx.board.grasp_error_m = distance;
+    return PhaseResult::success();
+  }
+  return PhaseResult::running();
+}
+
+// --- ClosePhase -----------------------------------------------------------------------------
+
+PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  out.perception.goal = goal_;  // keep the track: SF_hand judges the fingers from it
+  out.perception.object_id = ctx.task.object.id;
+  out.gripper = GripperCommand{0.0, ctx.settings.grip_force_n};
+  out.about_to_close = true;
+  out.near_human = human_holds_;
+  if (in.in_phase_s < 0.4)
+    return PhaseResult::running();
+  // Settled: the motor effort says the fingers press on something, or they stopped closed.
+  const bool pressing = in.state->gripper_force_n > 0.5 * ctx.settings.grip_force_n;
+  if (!pressing && in.state->gripper_width_m > 0.003)
+    return PhaseResult::running();
+  if (control::graspOutcome(in.state->gripper_width_m, 0.0, 0.0) == control::GraspOutcome::Fist)
+    return PhaseResult::failed("dropped", "the fingers closed on nothing");
+  ctx.board.holding = true;
+  ctx.board.human_holds_too = human_holds_;
+  ctx.board.grasp_closed_s = in.now_s;
+  return PhaseResult::success();
+}
+
+// --- MovePhase ------------------------------------------------------------------------------
+
+PhaseResult MovePhase::onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) {
+  out.motion = PhaseCommand::Motion::Pose;
+  out.T_world_goal = goal_;
+  out.max_speed_m_s = speed_;
+  out.gain_1_s = 4.0;  // the speed cap shapes the move; the gain only ends it crisply
+  out.retreat = retreat_;
+  out.near_human = near_human_;
+  return reached(in.arm->T_world_tcp, goal_, 0.005, 0.05) ? PhaseResult::success()
+                                                          : PhaseResult::running();
+}
+
+// --- ReleasePhase ---------------------------------------------------------------------------
+
+PhaseResult ReleasePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  // The object rests on a surface or a palm and the fingers let go of it: contact is expected.
+  out.expect_contact = true;
+  out.near_human = near_human_;
+  out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+  if (in.in_phase_s > 0.5 && in.state->gripper_width_m > 0.8 * ctx.settings.open_width_m) {
+    ctx.board.holding = false;
+    ctx.board.human_holds_too = false;
+    return PhaseResult::success();
+  }
+  return PhaseResult::running();
+}
+
+}  // namespace handover::task

@@ -1,0 +1,152 @@
+#pragma once
+// Phases both flows use: tracking a target with step zones at a safety distance, the blind
+// approach, closing the gripper, moving to a pose, releasing.
+
+#include "engine/control/close_trigger.h"
+#include "engine/control/hand_stability.h"
+#include "engine/task/phase.h"
+#include "engine/task/phase_geometry.h"
+
+namespace handover::task {
+
+/// Where the tcp should be relative to the target when it is reached, as a function of the
+/// target: p_tcp = p_target + offset (world).
+using GoalOffset = Eigen::Vector3d (*)(const PhaseContext&, const PhaseInputs&);
+
+using PoseFn = Eigen::Isometry3d (*)(const PhaseContext&, const PhaseInputs&);
+
+/// Where the robot waits for a hand held out to it: the tcp well back from where people hold
+/// their hands out (docs/scenarios.md: the palm ~0.65 m from the base, 0.80 m above it), so the
+/// camera sees them from beyond the Kinect's 0.4 m minimum range.
+Eigen::Isometry3d watchPose(const PhaseContext& ctx, const PhaseInputs& in);
+/// Home raised by 0.3 m: the RX90's elbow is near J3's limit at home, so every move starts up.
+Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs& in);
+
+/// Waits, at a view pose, until perception reports the target (and its graspability).
+class FindTargetPhase : public Phase {
+ public:
+  FindTargetPhase(const char* name, const char* announcement, perception::Goal goal, PoseFn view)
+      : name_(name), announcement_(announcement), goal_(goal), view_(view) {}
+  const char* name() const override { return name_; }
+  const char* announcement() const override { return announcement_; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.find_s; }
+  const char* timeoutFailure() const override { return "not_found"; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  const char* name_;
+  const char* announcement_;
+  perception::Goal goal_;
+  PoseFn view_;
+  Eigen::Isometry3d T_world_view_ = Eigen::Isometry3d::Identity();
+  int sightings_ = 0;
+  double last_stamp_s_ = -1.0;
+};
+
+/// 000 §3C: step-zone tracking in the camera's x–y plane with a safety distance in z, until the
+/// hand is stable and centred (zone 0). Then the target's grasp point is frozen.
+class TrackPhase : public Phase {
+ public:
+  TrackPhase(const char* name, const char* announcement, perception::Goal goal, GoalOffset offset)
+      : name_(name), announcement_(announcement), goal_(goal), offset_(offset) {}
+  const char* name() const override { return name_; }
+  const char* announcement() const override { return announcement_; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.track_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  const char* name_;
+  const char* announcement_;
+  perception::Goal goal_;
+  GoalOffset offset_;
+  control::HandStability stability_;
+  double last_stamp_s_ = -1.0;
+  int centred_cycles_ = 0;
+};
+
+/// The approach in z toward a frozen target (the camera is too close to see it: a Kinect has
+/// no depth below 0.4 m), slow, ending on the close triggers of 003 §IV-C.
+class ApproachPhase : public Phase {
+ public:
+  ApproachPhase(const char* name, perception::Goal goal, GoalOffset offset, bool to_palm)
+      : name_(name), goal_(goal), offset_(offset), to_palm_(to_palm) {}
+  const char* name() const override { return name_; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  const char* name_;
+  perception::Goal goal_;
+  GoalOffset offset_;
+  bool to_palm_;
+  control::CloseTrigger trigger_;
+};
+
+/// Closes on the object and checks that something is held (003 §IV-C: a fist is a failure).
+class ClosePhase : public Phase {
+ public:
+  ClosePhase(bool human_holds, perception::Goal goal) : human_holds_(human_holds), goal_(goal) {}
+  const char* name() const override { return "close"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.grasp_s; }
+  const char* timeoutFailure() const override { return "dropped"; }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  bool human_holds_;
+  perception::Goal goal_;
+};
+
+/// Moves the tcp to a pose computed on entry.
+class MovePhase : public Phase {
+ public:
+  using GoalFn = PoseFn;
+  enum Flags { kNone = 0, kRetreat = 1, kNearHuman = 2 };
+  /// kRetreat: moving away from the human (the guard lets it through after a trip);
+  /// kNearHuman: the move starts in the handover zone (SF_body's camera limit does not apply).
+  MovePhase(const char* name, const char* announcement, GoalFn goal, double speed_m_s,
+            int flags = kNone)
+      : name_(name),
+        announcement_(announcement),
+        goal_fn_(goal),
+        speed_(speed_m_s),
+        retreat_(flags & kRetreat),
+        near_human_(flags & kNearHuman) {}
+  const char* name() const override { return name_; }
+  const char* announcement() const override { return announcement_; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override { goal_ = goal_fn_(ctx, in); }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  const char* name_;
+  const char* announcement_;
+  GoalFn goal_fn_;
+  double speed_;
+  bool retreat_;
+  bool near_human_;
+  Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
+};
+
+/// Opens the gripper and waits for the fingers to clear.
+class ReleasePhase : public Phase {
+ public:
+  /// near_human: letting go into a hand (to-human), not onto a surface.
+  ReleasePhase(const char* announcement, bool near_human)
+      : announcement_(announcement), near_human_(near_human) {}
+  const char* name() const override { return "release"; }
+  const char* announcement() const override { return announcement_; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.grasp_s; }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  const char* announcement_;
+  bool near_human_;
+};
+
+/// tcp speed by the engine's model: |J q̇| (linear part).
+double tcpSpeed(const PhaseInputs& in);
+
+}  // namespace handover::task

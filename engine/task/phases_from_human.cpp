@@ -1,0 +1,159 @@
+// From the human (000 Fig. 3): find → track → approach → close → wait for release → carry →
+// put down → release → home.
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <cmath>
+
+#include "engine/control/admittance.h"
+#include "engine/task/phases.h"
+#include "engine/task/phases_common.h"
+
+namespace handover::task {
+namespace {
+
+/// The pads' centre goes kGraspDepthM past the near face, along the tool axis.
+Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
+  return ctx.board.T_world_home.linear().col(2) * kGraspDepthM;
+}
+
+/// 000 §3E: while both hold the object the robot complies (admittance), and it learns whether
+/// the human still holds by pulling gently toward itself: a hand that holds resists (its arm
+/// is a spring), a hand that let go does not. 000 waits "until the human releases the object";
+/// with a stiff robot a still, holding hand and an open one feel the same, so it must ask.
+class WaitReleasePhase : public Phase {
+ public:
+  const char* name() const override { return "wait-release"; }
+  const char* announcement() const override {
+    return QT_TRANSLATE_NOOP("Announcement", "I have it. You can let go.");
+  }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs&) override {
+    admittance_ = control::Admittance(ctx.settings.admittance);
+    free_travel_m_ = 0.0;
+  }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    out.near_human = true;
+    out.expect_contact = true;  // the human pushes and pulls on purpose here
+    const Eigen::Vector3d toward_robot = -ctx.board.T_world_home.linear().col(2);
+    const Eigen::Vector3d f = in.f_ext_world.head<3>();
+    const Eigen::Vector3d v_follow = admittance_.update(f, in.dt_s);
+    const double probe = ctx.settings.release_probe_speed_m_s;
+    // The horizontal force against the probe: the object's weight (vertical) is not in it.
+    Eigen::Vector3d f_h = f;
+    f_h.z() = 0.0;
+    const double resisting = -f_h.dot(toward_robot);
+    if (in.in_phase_s > 0.3 && resisting < ctx.settings.release_free_force_n)
+      free_travel_m_ += probe * in.dt_s;
+    else
+      free_travel_m_ = 0.0;
+    out.motion = PhaseCommand::Motion::Twist;
+    out.twist_world.head<3>() = v_follow + toward_robot * probe;
+    if (free_travel_m_ >= ctx.settings.release_probe_travel_m) {
+      ctx.board.human_holds_too = false;
+      return PhaseResult::success();
+    }
+    return PhaseResult::running();
+  }
+
+ private:
+  control::Admittance admittance_;
+  double free_travel_m_ = 0.0;
+};
+
+/// Above the target place, the object's bottom 5 cm over the surface (tool turned toward it).
+Eigen::Isometry3d abovePlace(const PhaseContext& ctx, const PhaseInputs&, double clearance_m) {
+  const PlaceInfo& place = ctx.task.place;
+  const double yaw = std::atan2(place.p_world.y(), place.p_world.x());
+  const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), yaw);
+  const Eigen::Vector3d size = ctx.task.object.size_m;
+  // The grip is on the object's upper band near its face: its centre lies ahead of the tcp
+  // and its bottom below.
+  const double ahead = std::max(0.0, 0.5 * size.x() - kGraspDepthM);
+  const double below = std::max(0.02, size.z() - 0.03);
+  Eigen::Vector3d p = place.p_world - R.col(2) * ahead;
+  p.z() += below + clearance_m;
+  return makePose(R, p);
+}
+
+Eigen::Isometry3d liftBack(const PhaseContext& ctx, const PhaseInputs& in) {
+  Eigen::Vector3d p = in.arm->T_world_tcp.translation();
+  p.x() = std::min(p.x(), ctx.board.T_world_home.translation().x());
+  p.z() += 0.10;
+  return makePose(ctx.board.T_world_home.linear(), p);
+}
+
+Eigen::Isometry3d overPlace(const PhaseContext& ctx, const PhaseInputs& in) {
+  return abovePlace(ctx, in, 0.05);
+}
+
+/// 000 Fig. 3: "put the object on the target place": down until the surface takes the load.
+/// The grip is rigid and so is the table: the descent is slow and ends on the first change of
+/// the vertical force (the object's weight leaving the gripper), within a few milliseconds.
+class PutDownPhase : public Phase {
+ public:
+  const char* name() const override { return "put-down"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    goal_ = abovePlace(ctx, in, -0.03);
+    start_fz_ = in.f_ext_world.z();
+    contact_s_ = 0.0;
+  }
+  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = goal_;
+    out.max_speed_m_s = 0.02;
+    out.expect_contact = true;
+    contact_s_ = in.f_ext_world.z() - start_fz_ > 1.0 ? contact_s_ + in.dt_s : 0.0;
+    if (contact_s_ >= 0.008 || reached(in.arm->T_world_tcp, goal_, 0.004))
+      return PhaseResult::success();
+    return PhaseResult::running();
+  }
+
+ private:
+  Eigen::Isometry3d goal_;
+  double start_fz_ = 0.0;
+  double contact_s_ = 0.0;
+};
+
+Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {
+  Eigen::Isometry3d T = in.arm->T_world_tcp;
+  T.translation() -= T.linear().col(2) * 0.10;
+  T.translation().z() += 0.08;
+  (void)ctx;
+  return T;
+}
+
+Eigen::Isometry3d home(const PhaseContext& ctx, const PhaseInputs&) {
+  return ctx.board.T_world_home;
+}
+
+}  // namespace
+
+PhaseList fromHumanPhases() {
+  PhaseList phases;
+  phases.push_back(std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25));
+  phases.push_back(std::make_unique<FindTargetPhase>(
+      "find-object", QT_TRANSLATE_NOOP("Announcement", "Please hold the object out to me."),
+      perception::Goal::CarriedObject, &watchPose));
+  phases.push_back(std::make_unique<TrackPhase>(
+      "track-object", QT_TRANSLATE_NOOP("Announcement", "I see it. Please keep your hand still."),
+      perception::Goal::CarriedObject, &gripOffset));
+  phases.push_back(std::make_unique<ApproachPhase>("approach", perception::Goal::CarriedObject,
+                                                   &gripOffset, false));
+  phases.push_back(std::make_unique<ClosePhase>(true, perception::Goal::CarriedObject));
+  phases.push_back(std::make_unique<WaitReleasePhase>());
+  phases.push_back(std::make_unique<MovePhase>("lift", nullptr, &liftBack, 0.15,
+                                               MovePhase::kRetreat | MovePhase::kNearHuman));
+  phases.push_back(std::make_unique<MovePhase>(
+      "carry", QT_TRANSLATE_NOOP("Announcement", "Thank you. I am putting it away."), &overPlace,
+      0.25));
+  phases.push_back(std::make_unique<PutDownPhase>());
+  phases.push_back(std::make_unique<ReleasePhase>(nullptr, false));
+  phases.push_back(std::make_unique<MovePhase>("clear", nullptr, &upFromPlace, 0.15));
+  phases.push_back(
+      std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."), &home, 0.25));
+  return phases;
+}
+
+}  // namespace handover::task

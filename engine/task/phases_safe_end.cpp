@@ -1,0 +1,70 @@
+// How every failed or cancelled episode ends: stop, let go of what the human still holds (the
+// robot never pulls an object out of a hand), back away from the human.
+
+#include <QCoreApplication>
+
+#include "engine/task/phases.h"
+#include "engine/task/phases_common.h"
+
+namespace handover::task {
+namespace {
+
+class StopPhase : public Phase {
+ public:
+  const char* name() const override { return "stop"; }
+  double timeout_s(const PhaseTimeouts&) const override { return 5.0; }
+  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand&) override {
+    // Hold until the arm has come to rest.
+    const bool still = in.state->qd.norm() < 0.01;
+    return in.in_phase_s > 0.3 && still ? PhaseResult::success() : PhaseResult::running();
+  }
+};
+
+/// Opens the gripper only if the human still holds the object too (from-human before the
+/// release): otherwise the robot keeps what it holds, so nothing is dropped.
+class LetGoIfSharedPhase : public Phase {
+ public:
+  const char* name() const override { return "let-go"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.grasp_s; }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    if (!ctx.board.human_holds_too)
+      return PhaseResult::success();
+    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+    if (in.in_phase_s > 0.5 && in.state->gripper_width_m > 0.8 * ctx.settings.open_width_m) {
+      ctx.board.holding = false;
+      ctx.board.human_holds_too = false;
+      return PhaseResult::success();
+    }
+    return PhaseResult::running();
+  }
+};
+
+/// Back along the tool axis, but not behind home (folding the RX90's elbow further runs J3
+/// into its limit), and up a little: away from a hand below.
+Eigen::Isometry3d backAway(const PhaseContext& ctx, const PhaseInputs& in) {
+  Eigen::Isometry3d T = in.arm->T_world_tcp;
+  const Eigen::Vector3d home = ctx.board.T_world_home.translation();
+  Eigen::Vector3d p = T.translation() - T.linear().col(2) * 0.15;
+  const Eigen::Vector3d forward = ctx.board.T_world_home.linear().col(2);
+  const double behind_home = (home - p).dot(forward);
+  if (behind_home > 0)
+    p += forward * behind_home;
+  p.z() += 0.05;
+  T.translation() = p;
+  return T;
+}
+
+}  // namespace
+
+PhaseList safeEndPhases() {
+  PhaseList phases;
+  phases.push_back(std::make_unique<StopPhase>());
+  phases.push_back(std::make_unique<LetGoIfSharedPhase>());
+  // It stays backed away: after a trip only motion away from the human passes the guard, and
+  // the way home is down and toward the table. The operator sends it home once it is clear.
+  phases.push_back(std::make_unique<MovePhase>("back-away", nullptr, &backAway, 0.08,
+                                               MovePhase::kRetreat | MovePhase::kNearHuman));
+  return phases;
+}
+
+}  // namespace handover::task

@@ -1,0 +1,214 @@
+// To the human (000 Fig. 3): look at the table → approach the object → grasp it from the surface
+// (000 §3B) → lift → find the load-free hand → track it → over the palm → onto the palm → wait
+// until the human takes it (pull or tap) → release → back off → home.
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <cmath>
+
+#include "engine/control/admittance.h"
+#include "engine/control/tap_detector.h"
+#include "engine/task/phases.h"
+#include "engine/task/phases_common.h"
+
+namespace handover::task {
+namespace {
+
+/// Looks at the table from above its near edge, the tool pitched down (a tool pointing
+/// straight down runs the RX90's wrist into J5's limit).
+Eigen::Isometry3d tableView(const PhaseContext& ctx, const PhaseInputs&) {
+  const Eigen::Vector3d look_at(0.50, 0.62, ctx.settings.table_top_z_m);
+  const Eigen::Vector3d p_tcp(0.30, 0.18, ctx.settings.table_top_z_m + 0.40);
+  const Eigen::Vector3d d = look_at - p_tcp;
+  const double yaw = std::atan2(d.y(), d.x());
+  const double pitch = std::atan2(-d.z(), d.head<2>().norm());
+  return makePose(turnedTool(ctx.board.T_world_home.linear(), yaw, pitch), p_tcp);
+}
+
+double pickYaw(const Eigen::Vector3d& p) {
+  return std::atan2(p.y(), p.x());
+}
+
+/// The grip on the table object: from the robot's side, tool level and turned toward it.
+Eigen::Isometry3d pickPose(const PhaseContext& ctx, double standoff_m, double lift_m) {
+  const Eigen::Vector3d p_grasp = ctx.board.p_world_object_pick;
+  const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), pickYaw(p_grasp));
+  Eigen::Vector3d p = p_grasp + R.col(2) * (kGraspDepthM - standoff_m);
+  p.z() += lift_m;
+  return makePose(R, p);
+}
+
+/// Freezes where the object was seen and goes in front of it.
+class ToObjectPhase : public Phase {
+ public:
+  const char* name() const override { return "to-object"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    ctx.board.p_world_object_pick = in.target->p_world_mean;
+  }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    out.perception.goal = perception::Goal::SurfaceObject;
+    out.perception.object_id = ctx.task.object.id;
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = pickPose(ctx, 0.15, 0.0);
+    out.max_speed_m_s = ctx.settings.transport_speed_m_s;
+    return reached(in.arm->T_world_tcp, out.T_world_goal, 0.004) ? PhaseResult::success()
+                                                                 : PhaseResult::running();
+  }
+};
+
+/// 000 §3B: "it will move 20 mm in z direction toward the object before establishing any
+/// contact"; then contact is searched for by force. Here the tool axis is the approach (z):
+/// the tcp goes in until the pads are around the object, and a push on the face ends it early.
+class SurfaceGraspApproachPhase : public Phase {
+ public:
+  const char* name() const override { return "approach-object"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = pickPose(ctx, 0.0, 0.0);
+    out.max_speed_m_s = 0.05;
+    out.expect_contact = true;
+    out.about_to_close = true;
+    const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
+    const double push = -in.f_ext_world.head<3>().dot(tool_z);
+    contact_s_ = push > 3.0 ? contact_s_ + in.dt_s : 0.0;
+    if (contact_s_ > 0.02 || reached(in.arm->T_world_tcp, out.T_world_goal, 0.003))
+      return PhaseResult::success();
+    return PhaseResult::running();
+  }
+
+ private:
+  double contact_s_ = 0.0;
+};
+
+Eigen::Isometry3d liftObject(const PhaseContext& ctx, const PhaseInputs&) {
+  return pickPose(ctx, 0.10, 0.15);
+}
+
+/// The palm goes under the object's centre, its surface 1 cm below the object's bottom.
+Eigen::Vector3d overPalm(const PhaseContext& ctx, const PhaseInputs&) {
+  const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
+  const Eigen::Vector3d size = ctx.task.object.size_m;
+  const double ahead = std::max(0.0, 0.5 * size.x() - kGraspDepthM);
+  const double below = std::max(0.02, size.z() - 0.03);
+  // The tracked hand point is the palm's middle, ~1.5 cm under its surface.
+  return -R.col(2) * ahead + Eigen::Vector3d(0, 0, below + 0.015 + 0.03);
+}
+
+/// Lowers the object onto the palm until the palm bears it.
+class OntoPalmPhase : public Phase {
+ public:
+  const char* name() const override { return "onto-palm"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
+  void onStart(PhaseContext&, const PhaseInputs& in) override {
+    goal_ = in.arm->T_world_tcp;
+    goal_.translation().z() -= 0.06;
+    contact_s_ = 0.0;
+  }
+  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = goal_;
+    out.max_speed_m_s = 0.03;
+    out.near_human = true;
+    out.expect_contact = true;
+    contact_s_ = in.f_ext_world.z() > 1.5 ? contact_s_ + in.dt_s : 0.0;
+    if (contact_s_ > 0.05 || reached(in.arm->T_world_tcp, goal_, 0.004))
+      return PhaseResult::success();
+    return PhaseResult::running();
+  }
+
+ private:
+  Eigen::Isometry3d goal_;
+  double contact_s_ = 0.0;
+};
+
+/// 000 §3E: both hold the object; the robot complies and lets go once the human pulls with
+/// the desired force, or taps (002).
+class WaitTakePhase : public Phase {
+ public:
+  const char* name() const override { return "wait-take"; }
+  const char* announcement() const override {
+    return QT_TRANSLATE_NOOP("Announcement", "Here it is. Please take it.");
+  }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs&) override {
+    control::AdmittanceSettings a = ctx.settings.admittance;
+    a.damping_ns_m *= 3.0;  // follow the taking hand only slowly: it must feel the object
+    admittance_ = control::Admittance(a);
+    control::PullReleaseSettings pull;
+    pull.pull_force_n = ctx.settings.release_pull_n;
+    pull.pull_direction_world = ctx.board.T_world_home.linear().col(2);
+    pull_ = control::PullRelease(pull);
+    tap_ = control::TapDetector(ctx.settings.tap);
+  }
+  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
+    out.near_human = true;
+    out.expect_contact = true;
+    const Eigen::Vector3d f = in.f_ext_world.head<3>();
+    out.motion = PhaseCommand::Motion::Twist;
+    out.twist_world.head<3>() = admittance_.update(f, in.dt_s);
+    const bool pulled = pull_.update(in.now_s, f);
+    const bool tapped = tap_.update(in.now_s, f);
+    // The palm taking the object's weight is itself a rise of the upward force: the tap (002)
+    // counts only once the robot has rested on the palm for a moment.
+    if (in.in_phase_s < 0.5) {
+      tap_.reset();
+      pull_.reset();
+      return PhaseResult::running();
+    }
+    return pulled || tapped ? PhaseResult::success() : PhaseResult::running();
+  }
+
+ private:
+  control::Admittance admittance_;
+  control::PullRelease pull_;
+  control::TapDetector tap_;
+};
+
+Eigen::Isometry3d backOff(const PhaseContext&, const PhaseInputs& in) {
+  Eigen::Isometry3d T = in.arm->T_world_tcp;
+  T.translation() -= T.linear().col(2) * 0.15;
+  T.translation().z() += 0.05;
+  return T;
+}
+
+Eigen::Isometry3d home(const PhaseContext& ctx, const PhaseInputs&) {
+  return ctx.board.T_world_home;
+}
+
+}  // namespace
+
+PhaseList toHumanPhases() {
+  PhaseList phases;
+  phases.push_back(std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25));
+  phases.push_back(std::make_unique<FindTargetPhase>(
+      "find-object", QT_TRANSLATE_NOOP("Announcement", "I am looking for the object."),
+      perception::Goal::SurfaceObject, &tableView));
+  phases.push_back(std::make_unique<ToObjectPhase>());
+  phases.push_back(std::make_unique<SurfaceGraspApproachPhase>());
+  phases.push_back(std::make_unique<ClosePhase>(false, perception::Goal::SurfaceObject));
+  phases.push_back(std::make_unique<MovePhase>(
+      "lift", QT_TRANSLATE_NOOP("Announcement", "I have the object. I am bringing it to you."),
+      &liftObject, 0.15));
+  // Via raised home: straight from the table to the watch pose folds the elbow into J3's limit.
+  phases.push_back(std::make_unique<MovePhase>("to-human", nullptr, &raisedHome, 0.25));
+  phases.push_back(std::make_unique<FindTargetPhase>(
+      "find-hand", QT_TRANSLATE_NOOP("Announcement", "Please hold out your open hand."),
+      perception::Goal::LoadFreeHand, &watchPose));
+  phases.push_back(std::make_unique<TrackPhase>(
+      "track-hand", QT_TRANSLATE_NOOP("Announcement", "I see your hand. Please keep it still."),
+      perception::Goal::LoadFreeHand, &overPalm));
+  phases.push_back(std::make_unique<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand,
+                                                   &overPalm, true));
+  phases.push_back(std::make_unique<OntoPalmPhase>());
+  phases.push_back(std::make_unique<WaitTakePhase>());
+  phases.push_back(std::make_unique<ReleasePhase>(nullptr, true));
+  phases.push_back(std::make_unique<MovePhase>("back-off", nullptr, &backOff, 0.15,
+                                               MovePhase::kRetreat | MovePhase::kNearHuman));
+  phases.push_back(
+      std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."), &home, 0.25));
+  return phases;
+}
+
+}  // namespace handover::task

@@ -1,0 +1,57 @@
+#pragma once
+// One episode on the simulated workcell: the composition root that wires the simulator behind
+// the engine's seams (SimRobotLink, and perception by vision or by ground truth), runs it in
+// lock-step, and measures what only the simulator knows (true grasp error, contact forces on
+// the human). The headless runner, the tests and the benchmark use it; so will the console.
+
+#include <QJsonObject>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "engine/task/engine.h"
+
+namespace handover::runner {
+
+enum class PerceptionMode { Vision, Truth };
+
+struct EpisodeOptions {
+  std::string scenario = "natural-giver";  ///< Name or path (sim::loadScenario).
+  std::optional<std::uint64_t> seed;       ///< Overrides the scenario's.
+  PerceptionMode perception = PerceptionMode::Truth;
+  std::optional<std::string> task;       ///< "to-human" / "from-human"; default the scenario's.
+  std::optional<std::string> object;     ///< ID or name; default the scenario's.
+  std::optional<std::string> place;      ///< ID or name; default the scenario's.
+  std::filesystem::path arm_model;       ///< Empty: control::defaultArmModelPath().
+  std::optional<double> max_duration_s;  ///< Default the scenario's duration.
+  task::EngineSettings settings;
+};
+
+struct EpisodeResult {
+  task::EngineOutcome engine;
+  std::string scenario, expected_outcome, task, object, place, perception;
+  std::uint64_t seed = 0;
+  /// True tcp to the true grasp point when the gripper began to close (simulator's truth).
+  std::optional<double> final_error_m;
+  double max_human_contact_force_n = 0.0;
+  double sim_time_s = 0.0;
+  bool object_dropped = false;  ///< The object ended on the floor.
+  std::string object_with;      ///< "robot", "human", "place", "table" or "floor" at the end.
+  bool matchesExpected() const;
+};
+
+/// Called after every control cycle (for recording and the console).
+using CycleObserver = std::function<void(const task::Engine&)>;
+
+/// Throws std::invalid_argument naming the option for bad input (unknown scenario, object,
+/// place, task); runtime problems (no EGL for vision) throw std::runtime_error.
+EpisodeResult runEpisode(const EpisodeOptions& options, const CycleObserver& observer = {});
+
+/// The outcome as DESIGN.md lists it ("Outcome of one episode").
+QJsonObject outcomeJson(const EpisodeResult& result);
+
+const char* perceptionModeName(PerceptionMode mode);
+
+}  // namespace handover::runner
