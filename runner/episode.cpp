@@ -131,6 +131,7 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
     link.step();
   engine.start(spec, link.now_s());
   std::string last_phase;
+  double held_object_force_n = 0.0;
   while (!engine.finished() && world.time_s() < end_s) {
     for (int i = 0; i < steps_per_cycle; ++i)
       link.step();
@@ -145,6 +146,20 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
       result.final_error_m = (T_tcp.translation() - grasp).norm();
     }
     last_phase = phase;
+    // The robot also pushes on the person through what it grips (not when the person knocks
+    // the object it holds against itself).
+    const bool robot_grips = world.arm().gripperForce() > 2.0 &&
+                             world.arm().gripperWidth() < world.arm().params().gripper.grip_width_m;
+    if (robot_grips) {
+      for (const sim::Contact& c : world.contacts().current()) {
+        const bool a_human = c.a->owner == sim::BodyOwner::Human;
+        const bool b_human = c.b->owner == sim::BodyOwner::Human;
+        const sim::BodyTag* other = a_human ? c.b : c.a;
+        if (a_human != b_human && other->owner == sim::BodyOwner::Object &&
+            other->object_id == world.taskObject().spec().id)
+          held_object_force_n = std::max(held_object_force_n, c.normal_force_n);
+      }
+    }
     if (observer)
       observer(engine);
   }
@@ -163,7 +178,13 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
   for (int i = 0; i < 300; ++i)
     link.step();
   result.sim_time_s = world.time_s();
-  result.max_human_contact_force_n = world.contacts().maxHumanContactForce();
+  // What the robot puts on the person: contacts between a human part and the robot (the
+  // object the human holds pressing its own body is not the robot's doing).
+  for (const auto& sample : world.contacts().humanContacts())
+    if (sample.other == "robot")
+      result.max_human_contact_force_n = std::max(result.max_human_contact_force_n, sample.force_n);
+  result.max_human_contact_force_n =
+      std::max(result.max_human_contact_force_n, held_object_force_n);
   result.object_with = whereIs(world);
   result.object_dropped = result.object_with == "floor";
   return result;

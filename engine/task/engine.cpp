@@ -86,6 +86,7 @@ void Engine::start(const TaskSpec& task, double now_s) {
   outcome_.started_s = now_s;
   in_safe_end_ = false;
   cancel_requested_ = false;
+  retries_ = 0;
   supervisor_.reset();
   tracker_.reset();
   perception_.reset();
@@ -275,8 +276,8 @@ void Engine::update(double now_s) {
     q_history_count_ = std::min(q_history_count_ + 1, kHistory);
   }
   computeTcpJacobian(model_, arm_, state_.q);
-  if (auto s = link_.readSkeleton())
-    skeleton_ = s;
+  skeleton_ = link_.readSkeleton();
+  smoothSkeletonHand(dt);
   readFrames(now_s);
   applyPercepts(now_s);
   // A target not refreshed by vision for a while is degraded, then lost (004 §VI-A).
@@ -313,7 +314,9 @@ void Engine::update(double now_s) {
   if (cmd.perception.goal != request_.goal) {
     tracker_.reset();
     perception_.reset();
+    const auto hand = target_.p_world_skeleton_hand;
     target_ = {};
+    target_.p_world_skeleton_hand = hand;
     sighting_count_ = 0;
     pending_.clear();
   }
@@ -339,6 +342,20 @@ void Engine::update(double now_s) {
 
   if (result.status == PhaseResult::Status::Running)
     return;
+  if (result.status == PhaseResult::Status::Retry && !in_safe_end_) {
+    std::size_t back = phase_index_;
+    while (back > 0 && result.failure != phases_[back]->name())
+      --back;
+    if (result.failure == phases_[back]->name() && retries_ < settings_.max_retries) {
+      ++retries_;
+      phase.onHalted(ctx);
+      outcome_.phase_durations_s.emplace_back(phase.name(), now_s - phase_started_s_);
+      post(EngineEvent::Kind::Status, now_s, "retry from " + result.failure + ": " + result.detail);
+      enterPhase(back, now_s, in);
+      return;
+    }
+    result = PhaseResult::failed(phase.timeoutFailure(), result.detail + " (no retries left)");
+  }
   if (result.status == PhaseResult::Status::Failure && !in_safe_end_) {
     startSafeEnd(now_s, result.failure, result.detail);  // halts the phase
     return;
@@ -353,6 +370,29 @@ void Engine::update(double now_s) {
     endEpisode(now_s, pending_failure_, pending_detail_);
   else
     endEpisode(now_s, {}, {});
+}
+
+void Engine::smoothSkeletonHand(double dt) {
+  if (!skeleton_ || !skeleton_->tracked) {
+    target_.p_world_skeleton_hand.reset();
+    return;
+  }
+  const Eigen::Vector3d ref = target_.stamp_s >= 0            ? target_.p_world
+                              : target_.p_world_skeleton_hand ? *target_.p_world_skeleton_hand
+                                                              : skeleton_->right.p_world_hand;
+  const SkeletonArm& l = skeleton_->left;
+  const SkeletonArm& r = skeleton_->right;
+  const SkeletonArm& a = (l.p_world_hand - ref).norm() < (r.p_world_hand - ref).norm() ? l : r;
+  if (a.hand_confidence <= 0.0) {
+    target_.p_world_skeleton_hand.reset();
+    return;
+  }
+  constexpr double kTau = 0.3;
+  const double k = std::min(1.0, dt / kTau);
+  if (!target_.p_world_skeleton_hand)
+    target_.p_world_skeleton_hand = a.p_world_hand;
+  else
+    *target_.p_world_skeleton_hand += k * (a.p_world_hand - *target_.p_world_skeleton_hand);
 }
 
 Eigen::Vector3d Engine::towardHuman() const {

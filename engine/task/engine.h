@@ -96,6 +96,7 @@ class Engine {
                 EngineEvent::Priority priority = EngineEvent::Priority::Normal);
   void command(const PhaseCommand& cmd, const PhaseInputs& in, double now_s);
   Eigen::Vector3d towardHuman() const;
+  void smoothSkeletonHand(double dt);
 
   RobotLink& link_;
   perception::Perception& perception_;
@@ -113,6 +114,7 @@ class Engine {
   std::size_t phase_index_ = 0;
   bool in_safe_end_ = false;
   bool cancel_requested_ = false;
+  int retries_ = 0;
   double phase_started_s_ = 0.0;
   double last_update_s_ = 0.0;
   std::string pending_failure_, pending_detail_;

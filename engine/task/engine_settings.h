@@ -34,6 +34,10 @@ struct EngineSettings {
     // 003 §IV-C's "stationary at the target": at the target within the 004 §VI-A 5 mm, not
     // merely slow near it (the separation monitor slows the final approach near the body).
     close.at_target_m = 0.006;
+    // The supervisor's vision-loss trip is the backstop behind the phases' own handling: the
+    // tracker degrades for 1.5 s (004 §VI-A), then the tracking phase stops and looks again.
+    // A phase still moving on an unseen target 0.5 s after that trips.
+    safety.vision_loss_timeout_s = tracker.max_degraded_s + 0.5;
   }
   /// The engine's control cycle. 004 §VII runs its servo at 30 Hz and BHR-02 at 3 ms; ours is
   /// 4 ms so force reacts within a few ms while vision arrives at 30 Hz.
@@ -55,8 +59,18 @@ struct EngineSettings {
   PhaseTimeouts timeouts;
 
   double table_top_z_m = 0.50;  ///< The workcell's table (Workcell::table_top_z_m).
-  double grip_force_n = 20.0;   ///< Clamping force per finger.
-  double open_width_m = 0.10;   ///< Fully open.
+  /// Tries again (back to tracking) this often per episode before giving up.
+  int max_retries = 3;
+  /// Target lost while tracking: the robot holds still; after this long it looks again from
+  /// the watch pose, and the find phase's time-out then ends the episode as vision_lost
+  /// (004 §VI-A: "abort after a time-out"). Degraded servoing itself ends after the
+  /// tracker's 1.5 s (TargetTrackerParams::max_degraded_s).
+  double lost_hold_s = 1.0;
+  /// During the blind approach the body tracker's hand moving this far means the hand moved:
+  /// back to tracking rather than closing on air.
+  double approach_hand_moved_m = 0.08;
+  double grip_force_n = 20.0;  ///< Clamping force per finger.
+  double open_width_m = 0.10;  ///< Fully open.
   /// Distance in front of the target the tcp keeps while tracking (000 §3C safety distance):
   /// the camera then sees the target at ≥ 0.45 m, beyond the Kinect's 0.4 m minimum.
   double tracking_standoff_m = 0.40;
@@ -67,6 +81,9 @@ struct EngineSettings {
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
   /// To-human: the pull the human must apply before the robot lets go (000 §3E "desired force").
   double release_pull_n = 6.0;
+  /// Also let go on a tap (002's shear-force derivative rule). Off by default: the palm taking
+  /// the object's weight looks like a tap, and a receiver who never closes would drop it.
+  bool release_on_tap = false;
   /// From-human: the gentle pull that tells whether the human still holds (see interaction).
   double release_probe_speed_m_s = 0.03;
   /// Horizontal force below which the object is free once the probe has moved this far.

@@ -32,6 +32,9 @@ struct TargetView {
   std::optional<bool> graspable;
   std::optional<double> object_width_m;
   bool fingers_in_grasp_area = false;  ///< Seen in any of the recent percepts (latched a while).
+  /// The body tracker's hand nearest the target, low-pass filtered (τ 0.3 s: its joints jitter
+  /// by centimetres per frame); empty without a tracked user.
+  std::optional<Eigen::Vector3d> p_world_skeleton_hand;
 };
 
 /// What the robot holds and where things are, shared by the phases of one episode.
@@ -44,6 +47,7 @@ struct Blackboard {
   bool human_holds_too = false;  ///< From-human between grip and release: never pull it away.
   std::optional<double> grasp_error_m;  ///< Engine's estimate, tcp to target when closing.
   std::optional<double> grasp_closed_s;
+  bool target_was_seen = false;  ///< Once seen, losing it for good is vision_lost, not not_found.
 };
 
 struct PhaseInputs {
@@ -78,7 +82,9 @@ struct PhaseCommand {
 };
 
 struct PhaseResult {
-  enum class Status { Running, Success, Failure };
+  /// Retry: go back to the earlier phase `failure` names (the hand moved away during the
+  /// approach: track it again) — a careful robot tries again before it gives up.
+  enum class Status { Running, Success, Failure, Retry };
   Status status = Status::Running;
   std::string failure;  ///< DESIGN.md outcome name on Failure.
   std::string detail;   ///< Human-readable why.
@@ -86,6 +92,9 @@ struct PhaseResult {
   static PhaseResult success() { return {Status::Success, {}, {}}; }
   static PhaseResult failed(std::string failure, std::string detail) {
     return {Status::Failure, std::move(failure), std::move(detail)};
+  }
+  static PhaseResult retry(std::string phase, std::string detail) {
+    return {Status::Retry, std::move(phase), std::move(detail)};
   }
 };
 

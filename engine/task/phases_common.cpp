@@ -25,6 +25,8 @@ Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs&) {
 
 void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   T_world_view_ = view_(ctx, in);
+  // Looking again for a target seen before: not finding it means vision lost it (004 §VI-A).
+  timeout_failure_ = ctx.board.target_was_seen ? "vision_lost" : "not_found";
   sightings_ = 0;
   last_stamp_s_ = -1.0;
 }
@@ -33,6 +35,18 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
                                        PhaseCommand& out) {
   out.perception.goal = goal_;
   out.perception.object_id = ctx.task.object.id;
+  if (!ctx.board.holding)
+    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+  // Looking again for a hand seen before: where the body tracker says the hand went (a jump
+  // can take it out of the watch pose's view), at the tracking distance from it.
+  if (ctx.board.target_was_seen && in.target->p_world_skeleton_hand) {
+    const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
+    Eigen::Vector3d p = *in.target->p_world_skeleton_hand -
+                        R.col(2) * (ctx.settings.tracking_standoff_m + kGraspDepthM);
+    p.x() = std::max(p.x(), watchPose(ctx, in).translation().x());
+    if ((p - T_world_view_.translation()).norm() > 0.05)
+      T_world_view_ = makePose(R, p);
+  }
   out.motion = PhaseCommand::Motion::Pose;
   out.T_world_goal = T_world_view_;
   out.max_speed_m_s = ctx.settings.transport_speed_m_s;
@@ -45,6 +59,7 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   if (!target.tracked)
     sightings_ = 0;
   if (sightings_ >= 3) {
+    ctx.board.target_was_seen = true;
     if (target.graspable && !*target.graspable)
       return PhaseResult::failed("not_graspable",
                                  "the object is wider than the gripper or too low for its pads");
@@ -56,6 +71,7 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
 // --- TrackPhase -----------------------------------------------------------------------------
 
 void TrackPhase::onStart(PhaseContext& ctx, const PhaseInputs&) {
+  lost_s_ = 0.0;
   stability_ = control::HandStability(ctx.settings.stability);
   last_stamp_s_ = -1.0;
   centred_cycles_ = 0;
@@ -67,12 +83,21 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   out.perception.object_id = ctx.task.object.id;
   out.needs_vision = true;
   out.near_human = true;
+  if (!ctx.board.holding)
+    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
   if (!target.tracked) {
+    // Lost beyond the tracker's degraded time: hold still (nothing moves toward a target not
+    // seen), then look again from the watch pose.
     stability_.reset();
     centred_cycles_ = 0;
+    out.needs_vision = false;
     out.perception.p_world_expected.reset();
-    return PhaseResult::running();  // hold; the vision-loss monitor decides when to give up
+    lost_s_ += in.dt_s;
+    if (lost_s_ > ctx.settings.lost_hold_s)
+      return PhaseResult::retry(find_phase_, "the target was lost while tracking");
+    return PhaseResult::running();
   }
+  lost_s_ = 0.0;
   out.perception.p_world_expected = target.p_world;
   if (target.seen && target.stamp_s > last_stamp_s_) {
     last_stamp_s_ = target.stamp_s;
@@ -110,6 +135,7 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
 void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   ctx.board.p_world_grasp = in.target->p_world_mean;
   trigger_ = control::CloseTrigger(ctx.settings.close);
+  p_world_skeleton_start_ = in.target->p_world_skeleton_hand;
 }
 
 PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
@@ -119,6 +145,13 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   // While the camera still sees the target (beyond its minimum range) a slow drift is followed.
   if (target.seen)
     ctx.board.p_world_grasp = target.p_world_mean;
+  // Blind below the Kinect's range, the body tracker still sees the hand: if it moved, the
+  // grasp point is stale — track it again instead of closing on air.
+  if (p_world_skeleton_start_) {
+    const auto& hand = target.p_world_skeleton_hand;
+    if (hand && (*hand - *p_world_skeleton_start_).norm() > ctx.settings.approach_hand_moved_m)
+      return PhaseResult::retry(track_phase_, "the hand moved during the approach");
+  }
   const Eigen::Isometry3d goal =
       makePose(ctx.board.T_world_home.linear(), ctx.board.p_world_grasp + offset_(ctx, in));
   const double distance = positionError(in.arm->T_world_tcp, goal);
@@ -155,8 +188,12 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   const bool pressing = in.state->gripper_force_n > 0.5 * ctx.settings.grip_force_n;
   if (!pressing && in.state->gripper_width_m > 0.003)
     return PhaseResult::running();
-  if (control::graspOutcome(in.state->gripper_width_m, 0.0, 0.0) == control::GraspOutcome::Fist)
-    return PhaseResult::failed("dropped", "the fingers closed on nothing");
+  if (control::graspOutcome(in.state->gripper_width_m, 0.0, 0.0) == control::GraspOutcome::Fist) {
+    // 003 §IV-C: a fist is a failed handoff. The object moved away (a jerk of the hand): look
+    // for it again rather than give up at once.
+    return retry_phase_ ? PhaseResult::retry(retry_phase_, "the fingers closed on nothing")
+                        : PhaseResult::failed("dropped", "the fingers closed on nothing");
+  }
   ctx.board.holding = true;
   ctx.board.human_holds_too = human_holds_;
   ctx.board.grasp_closed_s = in.now_s;

@@ -30,7 +30,7 @@ class FindTargetPhase : public Phase {
   const char* name() const override { return name_; }
   const char* announcement() const override { return announcement_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.find_s; }
-  const char* timeoutFailure() const override { return "not_found"; }
+  const char* timeoutFailure() const override { return timeout_failure_; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
 
@@ -39,6 +39,7 @@ class FindTargetPhase : public Phase {
   const char* announcement_;
   perception::Goal goal_;
   PoseFn view_;
+  const char* timeout_failure_ = "not_found";
   Eigen::Isometry3d T_world_view_ = Eigen::Isometry3d::Identity();
   int sightings_ = 0;
   double last_stamp_s_ = -1.0;
@@ -48,8 +49,14 @@ class FindTargetPhase : public Phase {
 /// hand is stable and centred (zone 0). Then the target's grasp point is frozen.
 class TrackPhase : public Phase {
  public:
-  TrackPhase(const char* name, const char* announcement, perception::Goal goal, GoalOffset offset)
-      : name_(name), announcement_(announcement), goal_(goal), offset_(offset) {}
+  /// find_phase: where to look again when the target is lost.
+  TrackPhase(const char* name, const char* announcement, perception::Goal goal, GoalOffset offset,
+             const char* find_phase)
+      : name_(name),
+        announcement_(announcement),
+        goal_(goal),
+        offset_(offset),
+        find_phase_(find_phase) {}
   const char* name() const override { return name_; }
   const char* announcement() const override { return announcement_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.track_s; }
@@ -61,17 +68,21 @@ class TrackPhase : public Phase {
   const char* announcement_;
   perception::Goal goal_;
   GoalOffset offset_;
+  const char* find_phase_;
   control::HandStability stability_;
   double last_stamp_s_ = -1.0;
   int centred_cycles_ = 0;
+  double lost_s_ = 0.0;
 };
 
 /// The approach in z toward a frozen target (the camera is too close to see it: a Kinect has
 /// no depth below 0.4 m), slow, ending on the close triggers of 003 §IV-C.
 class ApproachPhase : public Phase {
  public:
-  ApproachPhase(const char* name, perception::Goal goal, GoalOffset offset, bool to_palm)
-      : name_(name), goal_(goal), offset_(offset), to_palm_(to_palm) {}
+  /// track_phase: where to go back when the hand moved during the approach.
+  ApproachPhase(const char* name, perception::Goal goal, GoalOffset offset, bool to_palm,
+                const char* track_phase)
+      : name_(name), goal_(goal), offset_(offset), to_palm_(to_palm), track_phase_(track_phase) {}
   const char* name() const override { return name_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
@@ -82,13 +93,17 @@ class ApproachPhase : public Phase {
   perception::Goal goal_;
   GoalOffset offset_;
   bool to_palm_;
+  const char* track_phase_;
   control::CloseTrigger trigger_;
+  std::optional<Eigen::Vector3d> p_world_skeleton_start_;
 };
 
 /// Closes on the object and checks that something is held (003 §IV-C: a fist is a failure).
 class ClosePhase : public Phase {
  public:
-  ClosePhase(bool human_holds, perception::Goal goal) : human_holds_(human_holds), goal_(goal) {}
+  /// retry_phase: where to go back when the fingers close on nothing (nullptr: fail).
+  ClosePhase(bool human_holds, perception::Goal goal, const char* retry_phase)
+      : human_holds_(human_holds), goal_(goal), retry_phase_(retry_phase) {}
   const char* name() const override { return "close"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.grasp_s; }
   const char* timeoutFailure() const override { return "dropped"; }
@@ -97,6 +112,7 @@ class ClosePhase : public Phase {
  private:
   bool human_holds_;
   perception::Goal goal_;
+  const char* retry_phase_;
 };
 
 /// Moves the tcp to a pose computed on entry.

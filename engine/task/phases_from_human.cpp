@@ -29,7 +29,12 @@ class WaitReleasePhase : public Phase {
   }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
-    admittance_ = control::Admittance(ctx.settings.admittance);
+    // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small,
+    // up to the reduced speed of ISO 10218-1 (0.25 m/s).
+    control::AdmittanceSettings a = ctx.settings.admittance;
+    a.damping_ns_m = Eigen::Vector3d::Constant(20.0);
+    a.max_speed_m_s = 0.25;
+    admittance_ = control::Admittance(a);
     free_travel_m_ = 0.0;
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
@@ -138,10 +143,11 @@ PhaseList fromHumanPhases() {
       perception::Goal::CarriedObject, &watchPose));
   phases.push_back(std::make_unique<TrackPhase>(
       "track-object", QT_TRANSLATE_NOOP("Announcement", "I see it. Please keep your hand still."),
-      perception::Goal::CarriedObject, &gripOffset));
+      perception::Goal::CarriedObject, &gripOffset, "find-object"));
   phases.push_back(std::make_unique<ApproachPhase>("approach", perception::Goal::CarriedObject,
-                                                   &gripOffset, false));
-  phases.push_back(std::make_unique<ClosePhase>(true, perception::Goal::CarriedObject));
+                                                   &gripOffset, false, "track-object"));
+  phases.push_back(
+      std::make_unique<ClosePhase>(true, perception::Goal::CarriedObject, "track-object"));
   phases.push_back(std::make_unique<WaitReleasePhase>());
   phases.push_back(std::make_unique<MovePhase>("lift", nullptr, &liftBack, 0.15,
                                                MovePhase::kRetreat | MovePhase::kNearHuman));

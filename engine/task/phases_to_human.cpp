@@ -82,8 +82,9 @@ class SurfaceGraspApproachPhase : public Phase {
   double contact_s_ = 0.0;
 };
 
+/// Straight up from the table, clear of the other objects (the tallest stands 0.27 m).
 Eigen::Isometry3d liftObject(const PhaseContext& ctx, const PhaseInputs&) {
-  return pickPose(ctx, 0.10, 0.15);
+  return pickPose(ctx, 0.05, 0.33);
 }
 
 /// The palm goes under the object's centre, its surface 1 cm below the object's bottom.
@@ -96,7 +97,21 @@ Eigen::Vector3d overPalm(const PhaseContext& ctx, const PhaseInputs&) {
   return -R.col(2) * ahead + Eigen::Vector3d(0, 0, below + 0.015 + 0.03);
 }
 
-/// Lowers the object onto the palm until the palm bears it.
+/// While tracking the hand the tcp stays 10 cm above the palm: the palm is then ~0.18 m below
+/// the camera's axis, inside the image at the tracking distance (over the palm it would not be).
+Eigen::Vector3d trackAbovePalm(const PhaseContext&, const PhaseInputs&) {
+  return Eigen::Vector3d(0.0, 0.0, 0.10);
+}
+
+/// From the table to the human high and from behind: the held object must not sweep through
+/// the space where the human's hand is waiting.
+Eigen::Isometry3d highWaypoint(const PhaseContext& ctx, const PhaseInputs&) {
+  return makePose(ctx.board.T_world_home.linear(), Eigen::Vector3d(0.40, 0.05, 1.05));
+}
+
+/// Lowers the object onto the palm until the palm bears it: the upward force grows by 1 N
+/// over what it was in the air (the object's weight leaves the gripper), or the human already
+/// pulls on it.
 class OntoPalmPhase : public Phase {
  public:
   const char* name() const override { return "onto-palm"; }
@@ -104,22 +119,26 @@ class OntoPalmPhase : public Phase {
   void onStart(PhaseContext&, const PhaseInputs& in) override {
     goal_ = in.arm->T_world_tcp;
     goal_.translation().z() -= 0.06;
+    start_f_ = in.f_ext_world.head<3>();
     contact_s_ = 0.0;
   }
-  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     out.motion = PhaseCommand::Motion::Pose;
     out.T_world_goal = goal_;
     out.max_speed_m_s = 0.03;
     out.near_human = true;
     out.expect_contact = true;
-    contact_s_ = in.f_ext_world.z() > 1.5 ? contact_s_ + in.dt_s : 0.0;
-    if (contact_s_ > 0.05 || reached(in.arm->T_world_tcp, goal_, 0.004))
+    const Eigen::Vector3d df = in.f_ext_world.head<3>() - start_f_;
+    const double pull = df.dot(ctx.board.T_world_home.linear().col(2));
+    contact_s_ = df.z() > 1.0 || pull > ctx.settings.release_pull_n ? contact_s_ + in.dt_s : 0.0;
+    if (contact_s_ > 0.02 || reached(in.arm->T_world_tcp, goal_, 0.004))
       return PhaseResult::success();
     return PhaseResult::running();
   }
 
  private:
   Eigen::Isometry3d goal_;
+  Eigen::Vector3d start_f_ = Eigen::Vector3d::Zero();
   double contact_s_ = 0.0;
 };
 
@@ -141,6 +160,7 @@ class WaitTakePhase : public Phase {
     pull.pull_direction_world = ctx.board.T_world_home.linear().col(2);
     pull_ = control::PullRelease(pull);
     tap_ = control::TapDetector(ctx.settings.tap);
+    release_on_tap_ = ctx.settings.release_on_tap;
   }
   PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
     out.near_human = true;
@@ -149,7 +169,9 @@ class WaitTakePhase : public Phase {
     out.motion = PhaseCommand::Motion::Twist;
     out.twist_world.head<3>() = admittance_.update(f, in.dt_s);
     const bool pulled = pull_.update(in.now_s, f);
-    const bool tapped = tap_.update(in.now_s, f);
+    // 002's tap, only if enabled: an open palm bearing the object also raises the upward force,
+    // and letting go then drops the object of a receiver who never closes the hand.
+    const bool tapped = tap_.update(in.now_s, f) && release_on_tap_;
     // The palm taking the object's weight is itself a rise of the upward force: the tap (002)
     // counts only once the robot has rested on the palm for a moment.
     if (in.in_phase_s < 0.5) {
@@ -164,6 +186,7 @@ class WaitTakePhase : public Phase {
   control::Admittance admittance_;
   control::PullRelease pull_;
   control::TapDetector tap_;
+  bool release_on_tap_ = false;
 };
 
 Eigen::Isometry3d backOff(const PhaseContext&, const PhaseInputs& in) {
@@ -187,20 +210,21 @@ PhaseList toHumanPhases() {
       perception::Goal::SurfaceObject, &tableView));
   phases.push_back(std::make_unique<ToObjectPhase>());
   phases.push_back(std::make_unique<SurfaceGraspApproachPhase>());
-  phases.push_back(std::make_unique<ClosePhase>(false, perception::Goal::SurfaceObject));
+  phases.push_back(std::make_unique<ClosePhase>(false, perception::Goal::SurfaceObject, nullptr));
   phases.push_back(std::make_unique<MovePhase>(
       "lift", QT_TRANSLATE_NOOP("Announcement", "I have the object. I am bringing it to you."),
       &liftObject, 0.15));
-  // Via raised home: straight from the table to the watch pose folds the elbow into J3's limit.
-  phases.push_back(std::make_unique<MovePhase>("to-human", nullptr, &raisedHome, 0.25));
+  // High and from behind: straight from the table to the watch pose folds the elbow into J3's
+  // limit and sweeps the object past the waiting hand.
+  phases.push_back(std::make_unique<MovePhase>("to-human", nullptr, &highWaypoint, 0.25));
   phases.push_back(std::make_unique<FindTargetPhase>(
       "find-hand", QT_TRANSLATE_NOOP("Announcement", "Please hold out your open hand."),
       perception::Goal::LoadFreeHand, &watchPose));
   phases.push_back(std::make_unique<TrackPhase>(
       "track-hand", QT_TRANSLATE_NOOP("Announcement", "I see your hand. Please keep it still."),
-      perception::Goal::LoadFreeHand, &overPalm));
+      perception::Goal::LoadFreeHand, &trackAbovePalm, "find-hand"));
   phases.push_back(std::make_unique<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand,
-                                                   &overPalm, true));
+                                                   &overPalm, true, "track-hand"));
   phases.push_back(std::make_unique<OntoPalmPhase>());
   phases.push_back(std::make_unique<WaitTakePhase>());
   phases.push_back(std::make_unique<ReleasePhase>(nullptr, true));
