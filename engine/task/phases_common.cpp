@@ -27,7 +27,7 @@ void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   T_world_view_ = view_(ctx, in);
   // Looking again for a target seen before: not finding it means vision lost it (004 §VI-A).
   timeout_failure_ = ctx.board.target_was_seen ? "vision_lost" : "not_found";
-  sightings_ = 0;
+  sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
   last_stamp_s_ = -1.0;
 }
 
@@ -35,6 +35,11 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
                                        PhaseCommand& out) {
   out.perception.goal = goal_;
   out.perception.object_id = ctx.task.object.id;
+  // Watching a hand: the hand and what it holds are the handover zone, not an intruding body.
+  out.near_human = goal_ != perception::Goal::SurfaceObject;
+  // Where to look among candidates: the body tracker's hand held out, when there is one.
+  if (out.near_human && in.target->p_world_skeleton_hand)
+    out.perception.p_world_expected = *in.target->p_world_skeleton_hand;
   if (!ctx.board.holding)
     out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
   // Looking again for a hand seen before: where the body tracker says the hand went (a jump
@@ -51,16 +56,22 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   out.T_world_goal = T_world_view_;
   out.max_speed_m_s = ctx.settings.transport_speed_m_s;
   const TargetView& target = *in.target;
-  if (target.seen && target.stamp_s > last_stamp_s_) {
+  // Judge only from the view pose: on the way there the target is seen obliquely or cut by
+  // the image border, and Eq. 4 measures a cut object as narrower or wider than it is.
+  const bool at_view = positionError(in.arm->T_world_tcp, T_world_view_) < 0.03;
+  if (target.seen && target.stamp_s > last_stamp_s_ && at_view) {
     last_stamp_s_ = target.stamp_s;
     ++sightings_;
+    if (target.graspable)
+      (*target.graspable ? graspable_votes_ : not_graspable_votes_) += 1;
   }
-  // Three sightings in a row: one frame's false match (docs/vision.md) is not a target.
+  // Five sightings in a row: one frame's false match (docs/vision.md) is not a target.
   if (!target.tracked)
-    sightings_ = 0;
-  if (sightings_ >= 3) {
+    sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
+  if (sightings_ >= 5) {
     ctx.board.target_was_seen = true;
-    if (target.graspable && !*target.graspable)
+    // 000 Eq. 4 by majority over the sightings (a partly hidden object measures wrongly).
+    if (not_graspable_votes_ > graspable_votes_)
       return PhaseResult::failed("not_graspable",
                                  "the object is wider than the gripper or too low for its pads");
     return PhaseResult::success();

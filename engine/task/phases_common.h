@@ -42,6 +42,8 @@ class FindTargetPhase : public Phase {
   const char* timeout_failure_ = "not_found";
   Eigen::Isometry3d T_world_view_ = Eigen::Isometry3d::Identity();
   int sightings_ = 0;
+  int graspable_votes_ = 0;
+  int not_graspable_votes_ = 0;
   double last_stamp_s_ = -1.0;
 };
 
