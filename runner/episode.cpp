@@ -132,9 +132,14 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
   engine.start(spec, link.now_s());
   std::string last_phase;
   double held_object_force_n = 0.0;
+  bool cancel_sent = false;
   while (!engine.finished() && world.time_s() < end_s) {
     for (int i = 0; i < steps_per_cycle; ++i)
       link.step();
+    if (o.cancel_at_s && world.time_s() >= *o.cancel_at_s && !cancel_sent) {
+      engine.cancel();
+      cancel_sent = true;
+    }
     engine.update(link.now_s());
     const std::string phase = engine.phaseName();
     if (phase == "close" && last_phase != "close" && !result.final_error_m) {

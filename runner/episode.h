@@ -26,6 +26,7 @@ struct EpisodeOptions {
   std::optional<std::string> place;      ///< ID or name; default the scenario's.
   std::filesystem::path arm_model;       ///< Empty: control::defaultArmModelPath().
   std::optional<double> max_duration_s;  ///< Default the scenario's duration.
+  std::optional<double> cancel_at_s;     ///< The operator cancels at this time (tests, demos).
   task::EngineSettings settings;
 };
 

@@ -33,7 +33,8 @@ struct EngineSettings {
     safety.body_limit_from_camera_m = 0.45;
     // 003 §IV-C's "stationary at the target": at the target within the 004 §VI-A 5 mm, not
     // merely slow near it (the separation monitor slows the final approach near the body).
-    close.at_target_m = 0.006;
+    close.at_target_m = 0.004;
+    close.stationary_speed_m_s = 0.003;
     // The supervisor's vision-loss trip is the backstop behind the phases' own handling: the
     // tracker degrades for 1.5 s (004 §VI-A), then the tracking phase stops and looks again.
     // A phase still moving on an unseen target 0.5 s after that trips.
@@ -84,10 +85,12 @@ struct EngineSettings {
   /// Also let go on a tap (002's shear-force derivative rule). Off by default: the palm taking
   /// the object's weight looks like a tap, and a receiver who never closes would drop it.
   bool release_on_tap = false;
-  /// From-human: the gentle pull that tells whether the human still holds (see interaction).
-  double release_probe_speed_m_s = 0.03;
-  /// Horizontal force below which the object is free once the probe has moved this far.
-  double release_free_force_n = 0.6;
+  /// From-human: the gentle pull toward the robot that tells whether the human still holds
+  /// (see WaitReleasePhase). A holding hand balances it with D·v of the admittance (20 N·s/m ×
+  /// 0.05 m/s = 1 N); a hand that let go does not resist at all.
+  double release_probe_speed_m_s = 0.05;
+  double release_damping_ns_m = 20.0;  ///< The admittance while both hold (low: easy to drive).
+  /// Free once the probe has travelled this far with less than half the holding force against it.
   double release_probe_travel_m = 0.02;
 };
 

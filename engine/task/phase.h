@@ -47,7 +47,9 @@ struct Blackboard {
   bool human_holds_too = false;  ///< From-human between grip and release: never pull it away.
   std::optional<double> grasp_error_m;  ///< Engine's estimate, tcp to target when closing.
   std::optional<double> grasp_closed_s;
-  bool target_was_seen = false;  ///< Once seen, losing it for good is vision_lost, not not_found.
+  /// The goal whose target has been seen: once seen, losing it for good is vision_lost, not
+  /// not_found.
+  perception::Goal seen_goal = perception::Goal::None;
 };
 
 struct PhaseInputs {

@@ -26,7 +26,7 @@ Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs&) {
 void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   T_world_view_ = view_(ctx, in);
   // Looking again for a target seen before: not finding it means vision lost it (004 §VI-A).
-  timeout_failure_ = ctx.board.target_was_seen ? "vision_lost" : "not_found";
+  timeout_failure_ = ctx.board.seen_goal == goal_ ? "vision_lost" : "not_found";
   sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
   last_stamp_s_ = -1.0;
 }
@@ -44,7 +44,7 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
     out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
   // Looking again for a hand seen before: where the body tracker says the hand went (a jump
   // can take it out of the watch pose's view), at the tracking distance from it.
-  if (ctx.board.target_was_seen && in.target->p_world_skeleton_hand) {
+  if (out.near_human && ctx.board.seen_goal == goal_ && in.target->p_world_skeleton_hand) {
     const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
     Eigen::Vector3d p = *in.target->p_world_skeleton_hand -
                         R.col(2) * (ctx.settings.tracking_standoff_m + kGraspDepthM);
@@ -58,7 +58,10 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   const TargetView& target = *in.target;
   // Judge only from the view pose: on the way there the target is seen obliquely or cut by
   // the image border, and Eq. 4 measures a cut object as narrower or wider than it is.
-  const bool at_view = positionError(in.arm->T_world_tcp, T_world_view_) < 0.03;
+  const bool at_view = positionError(in.arm->T_world_tcp, T_world_view_) < 0.03 ||
+                       (in.in_phase_s > 3.0 && tcpSpeed(in) < 0.01);  // as close as it gets
+  if (target.seen)
+    ctx.board.seen_goal = goal_;  // from now on, losing it is vision_lost
   if (target.seen && target.stamp_s > last_stamp_s_ && at_view) {
     last_stamp_s_ = target.stamp_s;
     ++sightings_;
@@ -69,7 +72,7 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   if (!target.tracked)
     sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
   if (sightings_ >= 5) {
-    ctx.board.target_was_seen = true;
+    ctx.board.seen_goal = goal_;
     // 000 Eq. 4 by majority over the sightings (a partly hidden object measures wrongly).
     if (not_graspable_votes_ > graspable_votes_)
       return PhaseResult::failed("not_graspable",

@@ -32,7 +32,7 @@ class WaitReleasePhase : public Phase {
     // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small,
     // up to the reduced speed of ISO 10218-1 (0.25 m/s).
     control::AdmittanceSettings a = ctx.settings.admittance;
-    a.damping_ns_m = Eigen::Vector3d::Constant(20.0);
+    a.damping_ns_m = Eigen::Vector3d::Constant(ctx.settings.release_damping_ns_m);
     a.max_speed_m_s = 0.25;
     admittance_ = control::Admittance(a);
     free_travel_m_ = 0.0;
@@ -44,11 +44,13 @@ class WaitReleasePhase : public Phase {
     const Eigen::Vector3d f = in.f_ext_world.head<3>();
     const Eigen::Vector3d v_follow = admittance_.update(f, in.dt_s);
     const double probe = ctx.settings.release_probe_speed_m_s;
-    // The horizontal force against the probe: the object's weight (vertical) is not in it.
+    // A holding hand resists the probe with ~D·v; a driving hand pushes harder, in any
+    // direction. Free: the whole horizontal force (the object's weight is vertical) stays below
+    // half the holding force while the probe travels.
     Eigen::Vector3d f_h = f;
     f_h.z() = 0.0;
-    const double resisting = -f_h.dot(toward_robot);
-    if (in.in_phase_s > 0.3 && resisting < ctx.settings.release_free_force_n)
+    const double holding_force = ctx.settings.release_damping_ns_m * probe;
+    if (in.in_phase_s > 0.3 && f_h.norm() < 0.5 * holding_force)
       free_travel_m_ += probe * in.dt_s;
     else
       free_travel_m_ = 0.0;

@@ -1,0 +1,149 @@
+// The engine's parts that need no whole catalogue: its workcell description, the runner's
+// input checking, determinism, and one episode of each task checked against the simulator's
+// truth (ground-truth perception: seconds, not minutes).
+
+#include <QJsonDocument>
+#include <QtTest>
+
+#include "engine/task/workcell.h"
+#include "runner/csv_recorder.h"
+#include "runner/episode.h"
+#include "sim/world/scene_layout.h"
+
+using namespace handover;
+
+namespace {
+
+runner::EpisodeOptions truthOptions(const char* scenario) {
+  runner::EpisodeOptions o;
+  o.scenario = scenario;
+  o.perception = runner::PerceptionMode::Truth;
+  return o;
+}
+
+QByteArray json(const runner::EpisodeResult& r) {
+  return QJsonDocument(runner::outcomeJson(r)).toJson(QJsonDocument::Compact);
+}
+
+}  // namespace
+
+class TestEngineCore : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void workcellMatchesTheSimulatedCell() {
+    const task::Workcell cell = task::loadWorkcell();
+    QCOMPARE(cell.objects.size(), std::size_t(20));
+    QCOMPARE(cell.findObject("12")->name, std::string("purple-box"));
+    QCOMPARE(cell.findObject("Purple-Box")->id, 12);
+    QVERIFY(cell.findObject("no-such-thing") == nullptr);
+    // A cylinder's size is its diameter twice, then its height.
+    QCOMPARE(cell.findObject("blue-mug")->size_m.y(), 0.078);
+    // The engine's places file and the simulator's scene agree (one workcell, two readers).
+    QCOMPARE(cell.places.size(), sim::places().size());
+    for (const sim::Place& p : sim::places()) {
+      const task::PlaceInfo* mine = cell.findPlace(std::string(p.name));
+      QVERIFY2(mine, p.name.data());
+      QCOMPARE(mine->id, p.id);
+      QVERIFY((mine->p_world - p.position_world).norm() < 1e-9);
+    }
+  }
+
+  void badInputNamesTheOption_data() {
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("scenario") << "scenario"
+                              << "no-such-scenario"
+                              << "--scenario";
+    QTest::newRow("object") << "object"
+                            << "unicorn"
+                            << "--object";
+    QTest::newRow("place") << "place"
+                           << "moon"
+                           << "--place";
+    QTest::newRow("task") << "task"
+                          << "sideways"
+                          << "--task";
+  }
+  void badInputNamesTheOption() {
+    QFETCH(QString, field);
+    QFETCH(QString, value);
+    QFETCH(QString, expected);
+    runner::EpisodeOptions o = truthOptions("natural-giver");
+    if (field == "scenario")
+      o.scenario = value.toStdString();
+    else if (field == "object")
+      o.object = value.toStdString();
+    else if (field == "place")
+      o.place = value.toStdString();
+    else
+      o.task = value.toStdString();
+    try {
+      runner::runEpisode(o);
+      QFAIL("bad input was accepted");
+    } catch (const std::invalid_argument& e) {
+      QVERIFY2(QString(e.what()).startsWith(expected), e.what());
+      QVERIFY2(QString(e.what()).contains(value), e.what());
+    }
+  }
+
+  void sameSeedSameEpisode() {
+    // Deterministic by construction: the engine runs on the simulator's clock.
+    const QByteArray a = json(runner::runEpisode(truthOptions("natural-giver")));
+    const QByteArray b = json(runner::runEpisode(truthOptions("natural-giver")));
+    QCOMPARE(a, b);
+    runner::EpisodeOptions other = truthOptions("natural-giver");
+    other.seed = 77;
+    QVERIFY(json(runner::runEpisode(other)) != a);
+  }
+
+  void fromHumanEndsOnThePlace() {
+    runner::CsvRecorder csv;
+    QStringList phases;
+    const runner::EpisodeResult r =
+        runner::runEpisode(truthOptions("natural-giver"), [&](const task::Engine& e) {
+          csv.add(e.telemetry());
+          if (phases.isEmpty() || phases.last() != e.phaseName())
+            phases << e.phaseName();
+        });
+    qInfo().noquote() << json(r);
+    QVERIFY2(r.engine.success, json(r).constData());
+    QCOMPARE(QString::fromStdString(r.object_with), QString("place"));
+    // The phases of 000 Fig. 3 (from the human), in order.
+    const QStringList expected{"raise",        "find-object", "track-object", "approach", "close",
+                               "wait-release", "lift",        "carry",        "put-down", "release",
+                               "clear",        "home",        "done"};
+    QCOMPARE(phases, expected);
+    QVERIFY(r.final_error_m && *r.final_error_m < 0.015);
+    QVERIFY(r.max_human_contact_force_n < 25.0);
+    // The announcements, in order, start by asking for the object.
+    QVERIFY(!r.engine.announcements.empty());
+    QCOMPARE(QString::fromStdString(r.engine.announcements.front()),
+             QString("Please hold the object out to me."));
+    QVERIFY(csv.rows() > 1000);
+  }
+
+  void toHumanEndsInTheHand() {
+    const runner::EpisodeResult r = runner::runEpisode(truthOptions("natural-receiver"));
+    qInfo().noquote() << json(r);
+    QVERIFY2(r.engine.success, json(r).constData());
+    QCOMPARE(QString::fromStdString(r.object_with), QString("human"));
+    QVERIFY(r.final_error_m && *r.final_error_m < 0.02);
+  }
+
+  void operatorCancelEndsSafely() {
+    // Cancel during the approach: the engine stops, backs away, and reports "cancelled"; the
+    // object stays with the human.
+    runner::EpisodeOptions o = truthOptions("natural-giver");
+    o.cancel_at_s = 12.0;
+    const runner::EpisodeResult c = runner::runEpisode(o);
+    QVERIFY2(c.engine.failure == "cancelled", json(c).constData());
+    QCOMPARE(QString::fromStdString(c.object_with), QString("human"));
+    QCOMPARE(QString::fromStdString(c.engine.announcements.back()),
+             QString("Cancelled. I am stopping."));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestEngineCore)
+#include "test_engine_core.moc"
