@@ -1,6 +1,7 @@
 #include "runner/episode.h"
 
 #include <QJsonArray>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -140,7 +141,16 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
       engine.cancel();
       cancel_sent = true;
     }
-    engine.update(link.now_s());
+    if (o.time_engine) {
+      const bool frame_due = link.frameWaiting();
+      const auto t0 = std::chrono::steady_clock::now();
+      engine.update(link.now_s());
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      (frame_due ? result.frame_cycle_us : result.engine_cycle_us).push_back(us);
+    } else {
+      engine.update(link.now_s());
+    }
     const std::string phase = engine.phaseName();
     if (phase == "close" && last_phase != "close" && !result.final_error_m) {
       // Truth: where the pads' centre is against where a centred grip goes.

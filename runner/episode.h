@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/task/engine.h"
 
@@ -27,6 +28,9 @@ struct EpisodeOptions {
   std::filesystem::path arm_model;       ///< Empty: control::defaultArmModelPath().
   std::optional<double> max_duration_s;  ///< Default the scenario's duration.
   std::optional<double> cancel_at_s;     ///< The operator cancels at this time (tests, demos).
+  /// Time each Engine::update on the wall clock (benchmarks; never in the outcome JSON, which
+  /// stays deterministic).
+  bool time_engine = false;
   task::EngineSettings settings;
 };
 
@@ -39,7 +43,11 @@ struct EpisodeResult {
   double max_human_contact_force_n = 0.0;
   double sim_time_s = 0.0;
   bool object_dropped = false;  ///< The object ended on the floor.
-  std::string object_with;      ///< "robot", "human", "place", "table" or "floor" at the end.
+  /// Wall-clock duration of each Engine::update, µs (only with EpisodeOptions::time_engine);
+  /// cycles that ran perception on a new frame are in frame_cycle_us instead.
+  std::vector<double> engine_cycle_us;
+  std::vector<double> frame_cycle_us;
+  std::string object_with;  ///< "robot", "human", "place", "table" or "floor" at the end.
   bool matchesExpected() const;
 };
 

@@ -61,7 +61,7 @@ struct EngineSettings {
 
   double table_top_z_m = 0.50;  ///< The workcell's table (Workcell::table_top_z_m).
   /// Tries again (back to tracking) this often per episode before giving up.
-  int max_retries = 3;
+  int max_retries = 6;
   /// Target lost while tracking: the robot holds still; after this long it looks again from
   /// the watch pose, and the find phase's time-out then ends the episode as vision_lost
   /// (004 §VI-A: "abort after a time-out"). Degraded servoing itself ends after the

@@ -195,6 +195,7 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   out.perception.object_id = ctx.task.object.id;
   out.gripper = GripperCommand{0.0, ctx.settings.grip_force_n};
   out.about_to_close = true;
+  out.expect_contact = true;  // the fingers squeeze the object: the wrist feels it, on purpose
   out.near_human = human_holds_;
   if (in.in_phase_s < 0.4)
     return PhaseResult::running();

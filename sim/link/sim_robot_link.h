@@ -34,6 +34,8 @@ class SimRobotLink final : public RobotLink {
   double now_s() const { return world_.time_s(); }
   /// True once the scenario's link drop has happened: nothing passes in either direction.
   bool dropped() const;
+  /// A delivered frame not yet read (benchmarks tell perception cycles from the others).
+  bool frameWaiting() const { return fresh_frame_; }
 
   bool readState(RobotState& state) override;
   bool readFrame(CameraFrame& frame) override;

@@ -4,6 +4,8 @@
 
 #include <QJsonDocument>
 #include <QtTest>
+#include <optional>
+#include <vector>
 
 #include "engine/task/workcell.h"
 #include "runner/csv_recorder.h"
@@ -122,6 +124,30 @@ class TestEngineCore : public QObject {
     QCOMPARE(QString::fromStdString(r.engine.announcements.front()),
              QString("Please hold the object out to me."));
     QVERIFY(csv.rows() > 1000);
+  }
+
+  void suddenJumpHasTheShapeOfFig9() {
+    // 000 Fig. 9: the visual error shrinks through the zones to zone 0, the hand jumps (large
+    // zone), and tracking brings it back to zone 0.
+    std::vector<std::pair<double, int>> zones;  // (t, zone) while tracking
+    runner::runEpisode(truthOptions("sudden-jump"), [&](const task::Engine& e) {
+      if (std::string(e.phaseName()) == "track-object" || std::string(e.phaseName()) == "approach")
+        zones.emplace_back(e.telemetry().stamp_s, e.telemetry().zone);
+    });
+    auto firstAfter = [&](double t0, auto pred) -> std::optional<double> {
+      for (const auto& [t, z] : zones)
+        if (t >= t0 && pred(z))
+          return t;
+      return std::nullopt;
+    };
+    const auto settled = firstAfter(0.0, [](int z) { return z == 0; });
+    QVERIFY2(settled && *settled < 8.0, "zone 0 before the jump at 8 s");
+    const auto jumped = firstAfter(8.0, [](int z) { return z >= 2; });
+    QVERIFY2(jumped && *jumped < 9.0, "a large zone right after the jump");
+    const auto recovered = firstAfter(*jumped, [](int z) { return z == 0; });
+    QVERIFY2(recovered && *recovered < *jumped + 6.0, "back in zone 0 within 6 s");
+    qInfo("zone 0 at %.2f s, jump seen at %.2f s, zone 0 again at %.2f s", *settled, *jumped,
+          *recovered);
   }
 
   void toHumanEndsInTheHand() {

@@ -39,10 +39,16 @@ class TestEngineEpisodes : public QObject {
 void TestEngineEpisodes::catalogue_data() {
   QTest::addColumn<QString>("scenario");
   QTest::addColumn<int>("mode");
-  const QByteArray only = qgetenv("HANDOVER_EPISODES");  // e.g. "natural-giver,obstacle"
-  const QByteArray mode_env = qgetenv("HANDOVER_PERCEPTION");
-  const int mode = mode_env == "vision" ? int(runner::PerceptionMode::Vision)
-                                        : int(runner::PerceptionMode::Truth);
+  // HANDOVER_EPISODES=natural-giver,obstacle runs only those (a fast loop while debugging).
+  QByteArray only = qgetenv("HANDOVER_EPISODES");
+#ifdef HANDOVER_EPISODES_VISION
+  // The main scenarios through the real vision pipeline (rendered Kinect frames).
+  const int mode = int(runner::PerceptionMode::Vision);
+  if (only.isEmpty())
+    only = HANDOVER_EPISODES_VISION;
+#else
+  const int mode = int(runner::PerceptionMode::Truth);
+#endif
   for (const std::string& name : sim::scenarioNames()) {
     if (name == "pointing")
       continue;  // a vision experiment (002 Table 1), not a handover episode
