@@ -152,7 +152,8 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
       engine.update(link.now_s());
     }
     const std::string phase = engine.phaseName();
-    if (phase == "close" && last_phase != "close" && !result.final_error_m) {
+    // At every close (a retry closes again): the last one is the grasp that held.
+    if (phase == "close" && last_phase != "close") {
       // Truth: where the pads' centre is against where a centred grip goes.
       const sim::SimObject& object = world.taskObject();
       const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();

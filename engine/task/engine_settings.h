@@ -87,8 +87,8 @@ struct EngineSettings {
   bool release_on_tap = false;
   /// From-human: the gentle pull toward the robot that tells whether the human still holds
   /// (see WaitReleasePhase). A holding hand balances it with D·v of the admittance (20 N·s/m ×
-  /// 0.05 m/s = 1 N); a hand that let go does not resist at all.
-  double release_probe_speed_m_s = 0.05;
+  /// 0.08 m/s = 1.6 N); a hand that let go does not resist at all.
+  double release_probe_speed_m_s = 0.08;
   double release_damping_ns_m = 20.0;  ///< The admittance while both hold (low: easy to drive).
   /// Free once the probe has travelled this far with less than half the holding force against it.
   double release_probe_travel_m = 0.02;

@@ -29,11 +29,12 @@ class WaitReleasePhase : public Phase {
   }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
-    // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small,
-    // up to the reduced speed of ISO 10218-1 (0.25 m/s).
+    // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small.
+    // The human leads here, at a person's calm pace (docs/scenarios.md: drives at 0.35 m/s); a
+    // slower robot would be dragged, with the force of the lag on the person's hand.
     control::AdmittanceSettings a = ctx.settings.admittance;
     a.damping_ns_m = Eigen::Vector3d::Constant(ctx.settings.release_damping_ns_m);
-    a.max_speed_m_s = 0.25;
+    a.max_speed_m_s = 0.4;
     admittance_ = control::Admittance(a);
     free_travel_m_ = 0.0;
   }
@@ -42,15 +43,25 @@ class WaitReleasePhase : public Phase {
     out.expect_contact = true;  // the human pushes and pulls on purpose here
     const Eigen::Vector3d toward_robot = -ctx.board.T_world_home.linear().col(2);
     const Eigen::Vector3d f = in.f_ext_world.head<3>();
-    const Eigen::Vector3d v_follow = admittance_.update(f, in.dt_s);
+    // The object's weight comes onto the gripper as the human lets go: the robot must not sink
+    // under it. Vertical forces up to the weight are not followed.
+    Eigen::Vector3d f_follow = f;
+    const double weight = ctx.task.object.mass_kg * 9.81;
+    f_follow.z() = std::copysign(std::max(0.0, std::abs(f.z()) - weight), f.z());
+    const Eigen::Vector3d v_follow = admittance_.update(f_follow, in.dt_s);
     const double probe = ctx.settings.release_probe_speed_m_s;
     // A holding hand resists the probe with ~D·v; a driving hand pushes harder, in any
-    // direction. Free: the whole horizontal force (the object's weight is vertical) stays below
-    // half the holding force while the probe travels.
+    // direction. Free: little force against the probe and little horizontal force at all (the
+    // object's weight is vertical) while the probe travels.
     Eigen::Vector3d f_h = f;
     f_h.z() = 0.0;
     const double holding_force = ctx.settings.release_damping_ns_m * probe;
-    if (in.in_phase_s > 0.3 && f_h.norm() < 0.5 * holding_force)
+    const double resisting = -f_h.dot(toward_robot);
+    // And the gripper carries (nearly) the whole weight: a hand that still holds bears part of
+    // it, even while it drives the object around (000 §3E: "no applied force").
+    const bool carries_weight = weight <= 0.0 || f.z() < -0.8 * weight;
+    if (in.in_phase_s > 0.3 && resisting < 0.5 * holding_force &&
+        f_h.norm() < 2.0 * holding_force && carries_weight)
       free_travel_m_ += probe * in.dt_s;
     else
       free_travel_m_ = 0.0;

@@ -29,6 +29,13 @@ class LetGoIfSharedPhase : public Phase {
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     if (!ctx.board.human_holds_too)
       return PhaseResult::success();
+    // The gripper carries the object's whole weight: the human has let go after all, and
+    // opening would drop it. Keep it (the operator decides where it goes).
+    const double weight = ctx.task.object.mass_kg * 9.81;
+    if (weight > 0.5 && in.f_ext_world.z() < -0.7 * weight) {
+      ctx.board.human_holds_too = false;
+      return PhaseResult::success();
+    }
     out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
     if (in.in_phase_s > 0.5 && in.state->gripper_width_m > 0.8 * ctx.settings.open_width_m) {
       ctx.board.holding = false;
