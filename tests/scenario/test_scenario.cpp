@@ -228,8 +228,11 @@ class TestScenario : public QObject {
     const auto samples = run(s, s.seed, 100.0, t0 + 3.0);
     const Eigen::Vector3d before = at(samples, t0 - kDt).intent.palm_target_human;
     QVERIFY((before - s.behaviour.hold_out.palm_human).norm() < 0.003);
+    // ~0.4–0.6 m (000 Fig. 9), nearly all of it within half a second.
+    const double jump = s.behaviour.jump->displacement_m.norm();
+    QVERIFY2(jump > 0.40 && jump < 0.60, qPrintable(QString::number(jump)));
     const double moved_05 = (at(samples, t0 + 0.5).intent.palm_target_human - before).norm();
-    QVERIFY2(moved_05 > 0.40 && moved_05 < 0.60, qPrintable(QString::number(moved_05)));
+    QVERIFY2(moved_05 > 0.9 * jump, qPrintable(QString::number(moved_05)));
     const Eigen::Vector3d settled = at(samples, t0 + 3.0).intent.palm_target_human;
     QVERIFY(
         (settled - (s.behaviour.hold_out.palm_human + s.behaviour.jump->displacement_m)).norm() <
