@@ -3,6 +3,8 @@
 #include <QJsonArray>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
@@ -160,6 +162,10 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
       const Eigen::Vector3d approach = T_tcp.linear().col(2);
       const Eigen::Vector3d grasp = sim::trueGraspCentre(object, approach) + approach * 0.02;
       result.final_error_m = (T_tcp.translation() - grasp).norm();
+      if (getenv("HANDOVER_DEBUG_GRASP")) {
+        const Eigen::Vector3d e = T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
+        std::fprintf(stderr, "grasp error in the tool frame: %.4f %.4f %.4f m\n", e.x(), e.y(), e.z());
+      }
     }
     last_phase = phase;
     // The robot also pushes on the person through what it grips (not when the person knocks

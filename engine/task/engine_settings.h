@@ -79,6 +79,9 @@ struct EngineSettings {
   /// Final approach's α (004 Eq. 2): reaches the 5 mm of 004 §VI-A within ~1 s even when the
   /// separation monitor scales the speed to a quarter.
   double approach_gain_1_s = 6.0;
+  /// The approach ends this close to its goal (by the engine's model); 004 §VI-A stops at
+  /// 5 mm, we go on to 1.5 mm because the model's own error adds to it one to one.
+  double arrive_tolerance_m = 0.0015;
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
   /// To-human: the pull the human must apply before the robot lets go (000 §3E "desired force").
   double release_pull_n = 6.0;

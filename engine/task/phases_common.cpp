@@ -181,7 +181,7 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
   const double palm_force = -in.f_ext_world.head<3>().dot(tool_z);
   if (trigger_.update(in.now_s, palm_force, tcpSpeed(in), distance) != control::CloseReason::None ||
-      distance < 0.003) {
+      distance < ctx.settings.arrive_tolerance_m) {
     ctx.board.grasp_error_m = distance;
     return PhaseResult::success();
   }
