@@ -8,7 +8,11 @@
 //  - pixels the caller marks as the handover target (the detectors' object, hand and forearm
 //    masks), so the held object and the arm are never taken for the body;
 //  - points inside the handover zone, a sphere about the target;
-//  - the static workcell: points below the table top plus a margin (table, floor, conveyor).
+//  - the static workcell: points below the table top plus a margin (table, floor, conveyor);
+//  - when asked (no target whose arm the masks could exclude), thin parts: points on a
+//    surface narrower than min_body_extent_m across the image's rows or columns (an arm, a
+//    hand): the body SF_body guards is the torso and the head (as the truth mode's skeleton
+//    gives it); a lowered arm near the robot is SF_force's business, not an intruding body.
 // The robot's own gripper never shows: the Kinect reads nothing nearer than 0.4 m.
 // The k-th nearest remaining point is reported, so that a single noise reading is not the body.
 
@@ -44,6 +48,15 @@ struct BodyProximityParams {
       Eigen::AlignedBox3d(Eigen::Vector3d(0.0, 0.38, 0.45), Eigen::Vector3d(0.90, 0.98, 0.85))};
   /// The k-th nearest point is the answer (k = 3: one or two noise readings are ignored).
   int kth_nearest = 3;
+  /// A point counts only where its surface spans at least this across its image row and its
+  /// image column (a depth-continuous run). The simulated person (sim/scenario/
+  /// human_geometry.h): forearm ≤ 0.10 m thick, hand ~0.09 m wide, head ≥ 0.15 m, torso ~0.35
+  /// m. A run cut by the image border is not judged thin (the rest may lie outside).
+  double min_body_extent_m = 0.13;
+  /// Neighbouring pixels belong to one surface when their depths differ by less than this...
+  double surface_jump_m = 0.03;
+  /// ...and across holes (no reading) of up to this many pixels.
+  int max_hole_px = 6;
 };
 
 /// A cylinder (flat ends) excluded like the zone: the held-out forearm, from the wrist to near
@@ -61,6 +74,7 @@ struct BodyProximity {
   Eigen::Vector3d p_camera = Eigen::Vector3d::Zero();  ///< The same in the camera frame.
   double distance_m = 0.0;                             ///< From the camera's centre.
   int candidates = 0;  ///< Sampled points left after the exclusions.
+  int thin = 0;        ///< Sampled points dropped as lying on a thin part (arm, hand).
 };
 
 class BodyProximityFinder {
@@ -68,9 +82,17 @@ class BodyProximityFinder {
   explicit BodyProximityFinder(const BodyProximityParams& params = {}) : params_(params) {}
 
   /// `depth_m`: sanitized depth (0 = no reading). `exclude`: empty, or CV_8UC1 of the depth's
-  /// size, nonzero on the handover target (object, hand, forearm). `p_world_zone_centre`: the
-  /// handover zone's centre, none when there is no target. `cylinders`: more of the target
-  /// (the forearm).
+  /// size, nonzero on the handover target (object, hand, forearm). `p_world_zone_centres`:
+  /// the handover zone's centres (the target seen, the hand where it was expected), none when
+  /// there is no target. `cylinders`: more of the target (the forearm). `drop_thin_parts`:
+  /// also drop points on thin parts (min_body_extent_m).
+  const BodyProximity& find(const cv::Mat1f& depth_m, const CameraIntrinsics& K,
+                            const Eigen::Isometry3d& T_world_camera,
+                            std::span<const Eigen::Vector3d> p_world_zone_centres,
+                            const cv::Mat1b& exclude = {},
+                            std::span<const ExcludedCylinder> cylinders = {},
+                            bool drop_thin_parts = false);
+  /// One zone centre, or none.
   const BodyProximity& find(const cv::Mat1f& depth_m, const CameraIntrinsics& K,
                             const Eigen::Isometry3d& T_world_camera,
                             const std::optional<Eigen::Vector3d>& p_world_zone_centre,
@@ -84,9 +106,14 @@ class BodyProximityFinder {
     float distance_m;
     float x, y, z;  // camera frame
   };
+  /// Metric extent of the depth-continuous run through every sampled pixel, along its row
+  /// (`along_rows` true) or its column; +inf when the run reaches the image border.
+  void measureRuns(const cv::Mat1f& depth_m, double f_px, bool along_rows, cv::Mat1f& extent);
+
   BodyProximityParams params_;
   BodyProximity out_;
   std::vector<Sample> samples_;
+  cv::Mat1f row_extent_, col_extent_;  // per sampled pixel (grid of stride)
 };
 
 }  // namespace handover::perception

@@ -1,5 +1,9 @@
 #include "engine/perception/vision_perception.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -43,6 +47,9 @@ void VisionPerception::reset() {
   clock_.reset();
   surface_agreeing_ = 0;
   surface_target_id_ = -1;
+  p_world_track_.reset();
+  track_cylinders_.clear();
+  track_hand_zones_.clear();
 }
 
 const Percept& VisionPerception::perceive(const Request& request, const CameraFrame& frame) {
@@ -63,12 +70,26 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   wrist_last_ = nullptr;
   exclude_any_ = false;
   cylinders_.clear();
+  hand_zones_.clear();
   arm_axis_.reset();
   p_world_hand_seen_.reset();
-  if (request.goal != last_goal_) {  // a new target: no confirmation carries over
+  refused_.clear();
+  if (request.goal != last_goal_) {  // a new target: no confirmation or track carries over
     surface_agreeing_ = 0;
+    p_world_track_.reset();
+    track_cylinders_.clear();
+    track_hand_zones_.clear();
     last_goal_ = request.goal;
   }
+  // Where the hand (or what it holds) should be: the engine's belief, else this perception's
+  // own recent track of it.
+  expected_ = request.p_world_expected;
+  if (expected_ && !expected_->allFinite())
+    expected_.reset();
+  const bool in_hand = request.goal == Goal::CarriedObject || request.goal == Goal::LoadFreeHand;
+  if (in_hand && !expected_ && p_world_track_ &&
+      frame.stamp_s - track_stamp_s_ <= settings_.track_memory_s)
+    expected_ = p_world_track_;
 
   // The frame first (every detector does the same; this names the problem once for the engine).
   // The surface task can do without depth; everything else (and SF_body) needs it.
@@ -98,19 +119,38 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   switch (request.goal) {
     case Goal::None:
       out_.reason = "nothing requested";
+      // Carrying or going home the robot may pass the person's lowered arm: an arm is not the
+      // body (the truth mode's body is torso and head). Only the arm's narrow shape is
+      // excluded, not the wrist model's masks: a torso taken for an arm must stay in view.
+      if (has_depth) {
+        const vision::WristDetection& w = wrist_.detect(frame);
+        wrist_last_ = &w;
+        excludeWristArm(w, frame, /*with_masks=*/false);
+      }
       break;
     case Goal::CarriedObject:
-      carriedObject(request, frame);
+      carriedObject(frame);
       break;
     case Goal::LoadFreeHand:
-      loadFreeHand(request, frame);
+      loadFreeHand(frame);
       break;
     case Goal::SurfaceObject:
       surfaceObject(request, frame);
       break;
   }
+  if (in_hand && vision::hasTarget(out_.packet.status)) {
+    p_world_track_ = frame.T_world_camera * out_.packet.p_camera_target;
+    track_stamp_s_ = frame.stamp_s;
+    if (!cylinders_.empty() || !hand_zones_.empty()) {
+      track_cylinders_ = cylinders_;
+      track_hand_zones_ = hand_zones_;
+      p_world_track_arm_ref_ = *p_world_track_;
+      track_arm_stamp_s_ = frame.stamp_s;
+    }
+  }
   if (has_depth)
-    bodyCheck(frame, request.p_world_expected);
+    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected,
+              /*drop_thin=*/request.goal == Goal::None);
   return out_;
 }
 
@@ -120,6 +160,26 @@ void VisionPerception::setTarget(const Eigen::Vector3d& p_camera, VisionStatus s
   out_.packet.status = status;
   out_.reason.clear();
   source_ = source;
+}
+
+bool VisionPerception::admissible(const Eigen::Vector3d& p_camera,
+                                  const std::optional<Eigen::Vector3d>& p_world_expected,
+                                  const char* what, std::string& why) const {
+  if (!p_camera.allFinite() || !(p_camera.z() > 0.0)) {
+    why += std::string("; ") + what + "'s point is not in front of the camera";
+    return false;
+  }
+  if (!p_world_expected)
+    return true;
+  const double d = (out_.T_world_camera * p_camera - *p_world_expected).norm();
+  if (d <= settings_.expected_gate_m)
+    return true;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "; %s's candidate refused: %.2f m from the expected target (> %.2f m)", what, d,
+                settings_.expected_gate_m);
+  why += text;
+  return false;
 }
 
 bool VisionPerception::nearerToExpected(
@@ -161,19 +221,26 @@ void VisionPerception::addToExclusion(const cv::Mat1b& mask, const CameraFrame& 
   exclude_any_ = true;
 }
 
-void VisionPerception::excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame) {
+void VisionPerception::excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame,
+                                       bool with_masks) {
   if (w.packet.status != VisionStatus::HandOnly && w.packet.status != VisionStatus::ObjectSegmented)
     return;
   const Eigen::Isometry3d& T = frame.T_world_camera;
-  const Eigen::Vector3d p_world_point = T * w.packet.p_camera_target;
-  if (!p_world_hand_seen_)
-    p_world_hand_seen_ = p_world_point;
-  addToExclusion(w.object_mask, frame, p_world_point);
-  addToExclusion(w.hand_mask, frame, p_world_point);
-  addToExclusion(w.forearm_mask, frame, p_world_point);
+  if (with_masks) {
+    const Eigen::Vector3d p_world_point = T * w.packet.p_camera_target;
+    if (!p_world_hand_seen_)
+      p_world_hand_seen_ = p_world_point;
+    addToExclusion(w.object_mask, frame, p_world_point);
+    addToExclusion(w.hand_mask, frame, p_world_point);
+    addToExclusion(w.forearm_mask, frame, p_world_point);
+  }
 
-  // The forearm's axis in 3D: from the hand's middle through the centres of the forearm's
-  // cross-sections (half resolution), which may cover only its wrist end.
+  // The forearm's axis in 3D through the centres of the forearm's cross-sections (half
+  // resolution). A section's depth is the mean of its visible surface, which faces the camera:
+  // the axis of a round arm lies ~0.4 of its width deeper (a half-cylinder's mean depth is
+  // 0.21 r behind its nearest point, the axis r). Its direction is the sections' principal
+  // axis when they span enough of the forearm, else from the hand's middle through their mean
+  // (they may cover only the wrist end).
   const std::vector<vision::ArmSection>& sections = wrist_.scanner().sections();
   const int wrist = wrist_.wristSection(), begin = wrist_.scanner().forearmBegin();
   if (wrist < 0 || begin < 0 || begin > wrist || wrist >= static_cast<int>(sections.size()))
@@ -183,29 +250,59 @@ void VisionPerception::excludeWristArm(const vision::WristDetection& w, const Ca
   K2.fy /= 2;
   K2.cx = (K2.cx - 0.5) / 2;
   K2.cy = (K2.cy - 0.5) / 2;
-  const auto centre = [&](const vision::ArmSection& a) {
+  const auto surface = [&](const vision::ArmSection& a) {
     const cv::Point2f c = a.centre();
     return K2.backproject(c.x, c.y, a.depth_m);
   };
+  const auto centre = [&](const vision::ArmSection& a) {
+    const cv::Point2f c = a.centre();
+    return K2.backproject(c.x, c.y, a.depth_m + 0.4 * std::min(a.width_m, 0.12));
+  };
+  Eigen::Vector3d surface_mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d forearm_mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second_moment = Eigen::Matrix3d::Zero();
   int n = 0;
   for (int i = begin; i <= wrist; ++i) {
     if (sections[i].depth_m > 0.0) {
-      forearm_mean += centre(sections[i]);
+      const Eigen::Vector3d p = centre(sections[i]);
+      surface_mean += surface(sections[i]);
+      forearm_mean += p;
+      second_moment += p * p.transpose();
       ++n;
     }
   }
   const vision::HandPoint hand =
       vision::handMiddlePoint(w.hand_mask, depth_, {0, 0}, frame.intrinsics, depths_);
+  if (hand.valid)
+    hand_zones_.push_back(T * hand.p_camera);
   if (n == 0 || !hand.valid || !(sections[wrist].depth_m > 0.0))
     return;
   forearm_mean /= n;
-  Eigen::Vector3d dir = forearm_mean - hand.p_camera;
+  surface_mean /= n;
+  Eigen::Vector3d dir = surface_mean - hand.p_camera;
   if (dir.norm() < 0.01)
     return;
   dir.normalize();
+  // Skin's palm is judged against the surface points and the hand's direction: measured on
+  // natural-receiver with a glove, the fitted axis below refuses less of skin's forearm "palm".
+  arm_axis_ = ArmAxis3d{surface(sections[wrist]), dir};
+  dir = forearm_mean - hand.p_camera;
+  if (dir.norm() < 0.01)
+    return;
+  dir.normalize();
+  if (n >= 3) {
+    const Eigen::Matrix3d covariance = second_moment / n - forearm_mean * forearm_mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
+    // Spread along the principal axis: sd of a uniform run of length L is L/√12.
+    const double length = std::sqrt(std::max(0.0, eig.eigenvalues()(2)) * 12.0);
+    if (length >= settings_.forearm_fit_min_span_m) {
+      Eigen::Vector3d axis = eig.eigenvectors().col(2);
+      if (axis.dot(dir) < 0.0)
+        axis = -axis;  // toward the elbow, away from the hand
+      dir = axis;
+    }
+  }
   const Eigen::Vector3d p_camera_wrist = centre(sections[wrist]);
-  arm_axis_ = ArmAxis3d{p_camera_wrist, dir};
   ExcludedCylinder c;
   c.p_world_begin = T * (p_camera_wrist - settings_.forearm_exclude_behind_wrist_m * dir);
   c.p_world_end = T * (p_camera_wrist + settings_.forearm_exclude_length_m * dir);
@@ -224,19 +321,27 @@ void VisionPerception::excludeSkinArm(const CameraFrame& frame,
   addToExclusion(skin_pixels_, frame, p_world_target);
 }
 
-void VisionPerception::carriedObject(const Request& request, const CameraFrame& frame) {
+void VisionPerception::carriedObject(const CameraFrame& frame) {
+  const std::optional<Eigen::Vector3d>& expected = expected_;
   const vision::WristDetection& w = wrist_.detect(frame);
   wrist_last_ = &w;
+  // A candidate far from where the target is expected is something else (the torso taken for
+  // an arm, the resting arm): neither the target nor to be excluded from the body check.
+  const bool w_arm = (w.packet.status == VisionStatus::HandOnly ||
+                      w.packet.status == VisionStatus::ObjectSegmented) &&
+                     admissible(w.packet.p_camera_target, expected, "wrist model", refused_);
+  const bool w_ok = w_arm && w.packet.status == VisionStatus::ObjectSegmented;
   const vision::CarriedObjectDetection* s = nullptr;
-  const bool w_ok = w.packet.status == VisionStatus::ObjectSegmented;
   if ((settings_.skin_cross_check || !w_ok) &&
       vision::checkFrame(frame, vision::FrameNeeds::RgbAndDepth).empty())
     s = &skin_.detect(frame);
-  const bool s_ok = s != nullptr && s->packet.status == VisionStatus::ObjectSegmented;
-  const bool s_hand = s != nullptr && s->found();
+  const bool s_hand = s != nullptr && s->found() &&
+                      admissible(s->packet.p_camera_target, expected, "skin", refused_);
+  const bool s_ok = s_hand && s->packet.status == VisionStatus::ObjectSegmented;
 
   // The arm is never the body, whether or not an object is found in its hand.
-  excludeWristArm(w, frame);
+  if (w_arm)
+    excludeWristArm(w, frame);
   if (s_hand) {
     const Eigen::Vector3d p_world_point = frame.T_world_camera * s->packet.p_camera_target;
     if (!p_world_hand_seen_)
@@ -249,8 +354,8 @@ void VisionPerception::carriedObject(const Request& request, const CameraFrame& 
   // The wrist model is the primary (000 §3A: it does not depend on colour); skin replaces it
   // when it fails, or when it is clearly nearer to where the target was believed to be.
   const vision::GraspArea* grasp = nullptr;
-  if (w_ok && !(s_ok && nearerToExpected(s->packet.p_camera_target, w.packet.p_camera_target,
-                                         request.p_world_expected))) {
+  if (w_ok &&
+      !(s_ok && nearerToExpected(s->packet.p_camera_target, w.packet.p_camera_target, expected))) {
     setTarget(w.packet.p_camera_target, VisionStatus::ObjectSegmented, "wrist");
     grasp = &w.grasp;
   } else if (s_ok) {
@@ -261,6 +366,7 @@ void VisionPerception::carriedObject(const Request& request, const CameraFrame& 
         "no carried object: wrist model " + statusText(w.packet.status) + " (" + w.reason + ")";
     if (s != nullptr)
       out_.reason += "; skin " + statusText(s->packet.status) + " (" + s->reason + ")";
+    out_.reason += refused_;
     return;
   }
 
@@ -271,7 +377,7 @@ void VisionPerception::carriedObject(const Request& request, const CameraFrame& 
     out_.object_width_m = width;
 
   // SF_hand: the fingers of both detectors' hands (the skin mask only where colour worked).
-  if (w.found())
+  if (w_arm)
     addHandPixels(w.hand_mask);
   if (s_ok)
     addHandPixels(s->hand_mask);
@@ -285,27 +391,34 @@ void VisionPerception::carriedObject(const Request& request, const CameraFrame& 
     out_.fingers_in_grasp_area = fingers_.fingers;
 }
 
-void VisionPerception::loadFreeHand(const Request& request, const CameraFrame& frame) {
+void VisionPerception::loadFreeHand(const CameraFrame& frame) {
   // Both run: skin gives the open palm (002), the wrist model the hand where colour fails and
   // the forearm, which the body check must not take for the body.
+  const std::optional<Eigen::Vector3d>& expected = expected_;
   const vision::WristDetection& w = wrist_.detect(frame);
   wrist_last_ = &w;
-  excludeWristArm(w, frame);
+  const bool w_arm = (w.packet.status == VisionStatus::HandOnly ||
+                      w.packet.status == VisionStatus::ObjectSegmented) &&
+                     admissible(w.packet.p_camera_target, expected, "wrist model", refused_);
+  if (w_arm)
+    excludeWristArm(w, frame);
   const vision::HandDetection* h = nullptr;
   if (vision::checkFrame(frame, vision::FrameNeeds::RgbAndDepth).empty())
     h = &hand_.detect(frame);
-  const bool h_ok = h != nullptr && h->packet.status == VisionStatus::HandOnly;
+  const bool h_ok = h != nullptr && h->packet.status == VisionStatus::HandOnly &&
+                    admissible(h->packet.p_camera_target, expected, "skin", refused_);
   // The wrist model's hand: the middle of what lies beyond its wrist at its median depth (as
   // the skin detector's palm point). The hand to receive is empty by the task's premise, so
   // an "object" the wrist model splits off is a part of the hand.
   vision::HandPoint wp;
-  if (w.packet.status == VisionStatus::HandOnly ||
-      w.packet.status == VisionStatus::ObjectSegmented) {
+  if (w_arm) {
     if (w.packet.status == VisionStatus::ObjectSegmented)
       cv::bitwise_or(w.hand_mask, w.object_mask, hand_pixels_);
     else
       w.hand_mask.copyTo(hand_pixels_);
     wp = vision::handMiddlePoint(hand_pixels_, depth_, {0, 0}, frame.intrinsics, depths_);
+    if (wp.valid && !admissible(wp.p_camera, expected, "wrist model's hand", refused_))
+      wp.valid = false;
   }
   // Skin colour finds the nearest skin: with a glove that is the bare forearm. Where the wrist
   // model found the arm, a "palm" on the elbow's side of its wrist is refused.
@@ -317,8 +430,7 @@ void VisionPerception::loadFreeHand(const Request& request, const CameraFrame& f
   }
 
   if (h_ok && !h_on_forearm &&
-      !(wp.valid &&
-        nearerToExpected(wp.p_camera, h->packet.p_camera_target, request.p_world_expected))) {
+      !(wp.valid && nearerToExpected(wp.p_camera, h->packet.p_camera_target, expected))) {
     setTarget(h->packet.p_camera_target, VisionStatus::HandOnly, "skin");
   } else if (wp.valid) {
     setTarget(wp.p_camera, VisionStatus::HandOnly, "wrist");
@@ -329,6 +441,7 @@ void VisionPerception::loadFreeHand(const Request& request, const CameraFrame& f
       out_.reason += "; skin " + statusText(h->packet.status) + " (" + h->reason + ")";
     if (h_on_forearm)
       out_.reason += "; skin's hand lies on the forearm";
+    out_.reason += refused_;
     return;
   }
   if (h_ok && !h_on_forearm) {
@@ -396,20 +509,48 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
 }
 
 void VisionPerception::bodyCheck(const CameraFrame& frame,
-                                 const std::optional<Eigen::Vector3d>& p_world_expected) {
-  // The handover zone sits on the target seen now, else where it was believed to be.
-  std::optional<Eigen::Vector3d> centre = p_world_expected;
-  if (p_world_hand_seen_)
-    centre = p_world_hand_seen_;
+                                 const std::optional<Eigen::Vector3d>& p_world_expected,
+                                 bool drop_thin) {
+  // The handover zone sits on the target seen now, on the hand seen holding it, and where the
+  // target was expected (the body tracker's hand): the palm lies 10–15 cm below a held
+  // object's tracking point, and a frame may miss the hand that the tracker still follows.
+  // None of them holds the torso (~0.3 m behind the palm, also when leaning in).
+  zone_centres_.clear();
   if (vision::hasTarget(out_.packet.status))
-    centre = frame.T_world_camera * out_.packet.p_camera_target;
+    zone_centres_.push_back(frame.T_world_camera * out_.packet.p_camera_target);
+  if (p_world_hand_seen_)
+    zone_centres_.push_back(*p_world_hand_seen_);
+  if (p_world_expected && p_world_expected->allFinite())
+    zone_centres_.push_back(*p_world_expected);
+  // The arm not seen on this frame (too near, cut by the image border): where it was, moved
+  // along with the expected target.
+  const bool arm_seen = !cylinders_.empty() || !hand_zones_.empty();
+  if (!arm_seen && p_world_expected && p_world_expected->allFinite() &&
+      frame.stamp_s - track_arm_stamp_s_ <= settings_.track_memory_s &&
+      (!track_cylinders_.empty() || !track_hand_zones_.empty())) {
+    const Eigen::Vector3d shift = *p_world_expected - p_world_track_arm_ref_;
+    if (shift.norm() <= settings_.expected_gate_m) {
+      for (const ExcludedCylinder& c : track_cylinders_) {
+        ExcludedCylinder moved = c;
+        moved.p_world_begin += shift;
+        moved.p_world_end += shift;
+        cylinders_.push_back(moved);
+      }
+      for (const Eigen::Vector3d& z : track_hand_zones_)
+        hand_zones_.push_back(z + shift);
+    }
+  }
   const cv::Mat1b* exclude = nullptr;
   if (exclude_any_) {
     cv::dilate(exclude_, exclude_grown_, grow_kernel_);
     exclude = &exclude_grown_;
   }
-  const BodyProximity& b = body_.find(depth_, frame.intrinsics, frame.T_world_camera, centre,
-                                      exclude != nullptr ? *exclude : cv::Mat1b(), cylinders_);
+  // The hand beyond the wrist: its middle is a zone centre too (the hand is ~18 cm long).
+  zone_centres_.insert(zone_centres_.end(), hand_zones_.begin(), hand_zones_.end());
+  const BodyProximity& b = body_.find(depth_, frame.intrinsics, frame.T_world_camera,
+                                      std::span<const Eigen::Vector3d>(zone_centres_),
+                                      exclude != nullptr ? *exclude : cv::Mat1b(), cylinders_,
+                                      /*drop_thin_parts=*/drop_thin);
   if (b.found)
     out_.p_world_nearest_body = b.p_world;
 }

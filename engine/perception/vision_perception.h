@@ -10,9 +10,12 @@
 //  - SurfaceObject (to-human pick): the SIFT detector on the object database, for
 //    request.object_id only; since a single view is right only about half the time
 //    (docs/vision.md), a hit is reported once a few consecutive hits agree in the world;
-//  - None: nothing is looked for.
+//  - None: no target; the wrist model's arm shape is kept out of the body check, and so are
+//    thin parts (arms, hands: BodyProximityParams::min_body_extent_m).
+// Candidates far from request.p_world_expected (else from this perception's own recent track
+// of the target) are refused: the torso seen as an arm is not the target (expected_gate_m).
 // Whatever the goal, SF_body's nearest body point (000 §3D) comes from the depth map with the
-// target's masks and zone excluded.
+// target's masks, its zones (target, hand, expected point) and its forearm excluded.
 
 #include <filesystem>
 #include <memory>
@@ -48,9 +51,24 @@ struct VisionPerceptionSettings {
   /// ...agree = their world positions lie within this of the previous hit's.
   double surface_agree_m = 0.02;
   /// With request.p_world_expected: surface hits farther than this from it are not counted
-  /// (a table object stays where it was seen); carried-object and hand candidates are only
-  /// ranked by their distance to it (a hand may jump, 000 Fig. 9).
+  /// (a table object stays where it was seen).
   double surface_expected_gate_m = 0.25;
+  /// With request.p_world_expected: carried-object and hand candidates farther than this from
+  /// it are refused, and their masks are not taken for the target's. The expected point is the
+  /// body tracker's hand (or the tracker's estimate that follows it), so a hand that jumps
+  /// (000 Fig. 9) takes it along; what lies farther is another thing — the torso seen as a
+  /// "forearm with an object", the resting arm, the table (measured in natural-giver on the
+  /// way to the watch pose: false targets 0.36–0.62 m from the true object). The held object's
+  /// tracking point (Eq. 5, its upper corner) lies ≤ 0.2 m from the palm the tracker follows.
+  double expected_gate_m = 0.25;
+  /// Without request.p_world_expected (the engine's approach gives none), the last target this
+  /// perception accepted for the goal serves as the expected one for this long: close to the
+  /// hand the camera is blind (Kinect < 0.4 m) and the wrist model's only foreground is the
+  /// torso or the wall, whose false "object" would otherwise move the grasp point there
+  /// (measured in natural-giver: 0.45 m off, 0.8 s after the object left the depth range; the
+  /// blind part of the approach lasts ~5 s). The engine holds its grasp point as long and
+  /// notices a hand that moves meanwhile by the body tracker, then gives an expected point again.
+  double track_memory_s = 10.0;
   /// The target's masks are grown by this many pixels before the body check excludes them:
   /// silhouette edges carry mixed and noisy depth readings.
   int exclude_grow_px = 4;
@@ -68,10 +86,12 @@ struct VisionPerceptionSettings {
   /// cylinder from the wrist toward the elbow. Its length stops short of the elbow (the
   /// forearm is 27 cm, sim/scenario/human_geometry.h; 000's subjects alike), where the upper
   /// arm — the body — begins; its radius is a forearm's (≤ 5 cm) plus depth noise.
-  double forearm_exclude_length_m = 0.24;
+  double forearm_exclude_length_m = 0.20;
   double forearm_exclude_radius_m = 0.06;
   /// ...and this far back over the wrist toward the hand.
   double forearm_exclude_behind_wrist_m = 0.04;
+  /// The forearm's direction is fitted to its cross-sections when they span this much of it.
+  double forearm_fit_min_span_m = 0.06;
 };
 
 class VisionPerception : public Perception {
@@ -93,12 +113,22 @@ class VisionPerception : public Perception {
   const BodyProximity& bodyProximity() const { return body_.last(); }
   /// Which detector the last percept's target came from ("wrist", "skin", "surface", "").
   const std::string& source() const { return source_; }
+  /// Where the last frame's candidates were expected (request's, or this perception's own
+  /// track of the target): none when any candidate was taken.
+  const std::optional<Eigen::Vector3d>& expectedUsed() const { return expected_; }
+  /// The last frame's body-check exclusions beyond the masks: the handover zones' centres and
+  /// the forearm cylinders (seen, or remembered with the track).
+  const std::vector<Eigen::Vector3d>& zoneCentres() const { return zone_centres_; }
+  const std::vector<ExcludedCylinder>& excludedCylinders() const { return cylinders_; }
 
  private:
-  void carriedObject(const Request& request, const CameraFrame& frame);
-  void loadFreeHand(const Request& request, const CameraFrame& frame);
+  // Both look for their target about expected_.
+  void carriedObject(const CameraFrame& frame);
+  void loadFreeHand(const CameraFrame& frame);
   void surfaceObject(const Request& request, const CameraFrame& frame);
-  void bodyCheck(const CameraFrame& frame, const std::optional<Eigen::Vector3d>& p_world_expected);
+  /// `drop_thin`: without a target, arms and hands are told from the body by their thinness.
+  void bodyCheck(const CameraFrame& frame, const std::optional<Eigen::Vector3d>& p_world_expected,
+                 bool drop_thin);
   void setTarget(const Eigen::Vector3d& p_camera, vision::VisionStatus status,
                  const std::string& source);
   /// Marks the mask's pixels as the target's for the body check, those within reach of the
@@ -110,7 +140,15 @@ class VisionPerception : public Perception {
   void excludeSkinArm(const CameraFrame& frame, const Eigen::Vector3d& p_world_target);
   /// The wrist model's hand, object and forearm masks and its forearm cylinder, when it found
   /// an arm with a hand (whatever the goal: the arm is never the body).
-  void excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame);
+  /// `with_masks` false: the forearm cylinder and the hand's zone only (no target to check
+  /// the masks' reach against).
+  void excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame,
+                       bool with_masks = true);
+  /// A detector's point may be the target: in front of the camera and, when the target is
+  /// expected somewhere, within expected_gate_m of it. Otherwise says why in `why`.
+  bool admissible(const Eigen::Vector3d& p_camera,
+                  const std::optional<Eigen::Vector3d>& p_world_expected, const char* what,
+                  std::string& why) const;
   /// Ranks two candidate camera-frame points by their distance to the expected world point.
   bool nearerToExpected(const Eigen::Vector3d& a_camera, const Eigen::Vector3d& b_camera,
                         const std::optional<Eigen::Vector3d>& p_world_expected) const;
@@ -129,6 +167,11 @@ class VisionPerception : public Perception {
   int surface_target_id_ = -1;
   std::string source_;
   FingersInGraspArea fingers_;
+
+  // The own track (track_memory_s): the last accepted hand or carried-object target.
+  std::optional<Eigen::Vector3d> p_world_track_;
+  double track_stamp_s_ = 0.0;
+  std::optional<Eigen::Vector3d> expected_;  // this frame's expected target (world)
 
   // Surface confirmation: consecutive hits agreeing in the world.
   int surface_agreeing_ = 0;
@@ -150,6 +193,15 @@ class VisionPerception : public Perception {
   };
   std::optional<ArmAxis3d> arm_axis_;                 // the wrist model's forearm on this frame
   std::optional<Eigen::Vector3d> p_world_hand_seen_;  // a hand seen this frame (zone centre)
+  std::vector<Eigen::Vector3d> zone_centres_;         // the body check's handover zones
+  std::vector<Eigen::Vector3d> hand_zones_;           // the wrist model's hand on this frame
+  // The held-out arm as last seen with the target (world): excluded while the camera is too
+  // near to see it, shifted with the expected target (000 §3D: the arm is not the body).
+  std::vector<ExcludedCylinder> track_cylinders_;
+  std::vector<Eigen::Vector3d> track_hand_zones_;
+  Eigen::Vector3d p_world_track_arm_ref_ = Eigen::Vector3d::Zero();
+  double track_arm_stamp_s_ = -1e9;
+  std::string refused_;  // candidates refused on this frame, and why (for the reason)
   vision::GraspAreaWorkspace grasp_ws_;
   bool exclude_any_ = false;
   const vision::WristDetection* wrist_last_ = nullptr;

@@ -94,6 +94,7 @@ void Engine::start(const TaskSpec& task, double now_s) {
   have_percept_ = false;
   target_ = {};
   q_history_count_ = 0;
+  skeleton_side_.reset();
   qd_command_.setZero();
   have_state_ = link_.readState(state_);
   computeTcpJacobian(model_, arm_, state_.q);
@@ -209,13 +210,11 @@ void Engine::applyPercepts(double now_s) {
       packet.p_camera_target = *p.p_camera_grasp_centre;
     // A body tracker's hand helps only when the target is in the hand.
     std::optional<Eigen::Vector3d> p_world_skeleton_hand;
-    if (skeleton_ && skeleton_->tracked && request_.goal != perception::Goal::SurfaceObject) {
-      const SkeletonArm& l = skeleton_->left;
-      const SkeletonArm& r = skeleton_->right;
-      const Eigen::Vector3d ref = target_.stamp_s >= 0 ? target_.p_world : r.p_world_hand;
-      const SkeletonArm& a = (l.p_world_hand - ref).norm() < (r.p_world_hand - ref).norm() ? l : r;
-      if (a.hand_confidence > 0.0)
-        p_world_skeleton_hand = a.p_world_hand;
+    if (skeleton_ && skeleton_->tracked && skeleton_side_ &&
+        request_.goal != perception::Goal::SurfaceObject) {
+      const SkeletonArm& arm = skeleton_->arm(*skeleton_side_);
+      if (arm.hand_confidence > 0.0)
+        p_world_skeleton_hand = arm.p_world_hand;
     }
     tracker_.update(packet, p.stamp_s, p.T_world_camera, p_world_skeleton_hand);
     if (p.fingers_in_grasp_area && *p.fingers_in_grasp_area)
@@ -377,12 +376,15 @@ void Engine::smoothSkeletonHand(double dt) {
     target_.p_world_skeleton_hand.reset();
     return;
   }
-  const Eigen::Vector3d ref = target_.stamp_s >= 0            ? target_.p_world
-                              : target_.p_world_skeleton_hand ? *target_.p_world_skeleton_hand
-                                                              : skeleton_->right.p_world_hand;
-  const SkeletonArm& l = skeleton_->left;
-  const SkeletonArm& r = skeleton_->right;
-  const SkeletonArm& a = (l.p_world_hand - ref).norm() < (r.p_world_hand - ref).norm() ? l : r;
+  // The arm held out to the robot (its hand nearer the robot's base axis), chosen once per
+  // episode: choosing by distance to the target would let one false detection switch it to
+  // the resting hand.
+  if (!skeleton_side_)
+    skeleton_side_ = skeleton_->left.p_world_hand.head<2>().norm() <
+                             skeleton_->right.p_world_hand.head<2>().norm()
+                         ? BodySide::Left
+                         : BodySide::Right;
+  const SkeletonArm& a = skeleton_->arm(*skeleton_side_);
   if (a.hand_confidence <= 0.0) {
     target_.p_world_skeleton_hand.reset();
     return;
@@ -428,8 +430,13 @@ void Engine::command(const PhaseCommand& cmd, const PhaseInputs& in, double now_
   safety_in_.target_seen = target_.seen;
   if (target_.stamp_s >= 0)
     safety_in_.target_last_seen_s = target_.stamp_s;
+  // The handover zone is about the target; before vision has it, about the body tracker's
+  // hand held out (the hand is the handover, not an intruding body).
   if (target_.tracked)
     safety_in_.p_world_target = target_.p_world;
+  else if (target_.p_world_skeleton_hand && request_.goal != perception::Goal::SurfaceObject &&
+           request_.goal != perception::Goal::None)
+    safety_in_.p_world_target = *target_.p_world_skeleton_hand;
   else
     safety_in_.p_world_target.reset();
   // SF_hand: fingers seen across the grasp area recently; unknown before the target was ever

@@ -125,6 +125,7 @@ class Engine {
   control::ArmData frame_arm_;
   Vector6d qd_command_ = Vector6d::Zero();
   std::optional<Skeleton> skeleton_;
+  std::optional<BodySide> skeleton_side_;  ///< The arm held out to the robot.
 
   // Joint positions of the last second, to place a frame's camera at its exposure time.
   static constexpr std::size_t kHistory = 512;

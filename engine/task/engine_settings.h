@@ -16,10 +16,12 @@
 namespace handover::task {
 
 struct PhaseTimeouts {
-  double find_s = 20.0;      ///< Finding the target (object on the table, hand or object held out).
-  double track_s = 30.0;     ///< Tracking until the hand is stable and centred.
-  double approach_s = 10.0;  ///< Approach in z to the grasp.
-  double grasp_s = 3.0;      ///< Closing and feeling the grip.
+  double find_s = 20.0;   ///< Finding the target (object on the table, hand or object held out).
+  double track_s = 30.0;  ///< Tracking until the hand is stable and centred.
+  /// Approach in z to the grasp: ~0.35 m at <= 0.1 m/s, slowed to a quarter near the body
+  /// by the separation monitor.
+  double approach_s = 15.0;
+  double grasp_s = 3.0;  ///< Closing and feeling the grip.
   double interact_s =
       20.0;  ///< Waiting for the human to let go / to take (never-releases ends here).
   double transport_s = 20.0;
@@ -29,8 +31,10 @@ struct PhaseTimeouts {
 struct EngineSettings {
   EngineSettings() {
     // Our home pose has the camera ~0.50 m from a standing giver's torso (the human stands
-    // 1.1 m from the base): SF_body's camera limit sits just inside that.
-    safety.body_limit_from_camera_m = 0.45;
+    // 1.1 m from the base) and the table view sees the receiver's arm at ~0.44 m: SF_body's
+    // camera limit sits at the lowest the Kinect can observe (0.40 m + 2 cm); the workspace
+    // keep-out (0.70 m from the base axis) is what catches a body leaning in.
+    safety.body_limit_from_camera_m = safety::kMinBodyLimitM;
     // 003 §IV-C's "stationary at the target": at the target within the 004 §VI-A 5 mm, not
     // merely slow near it (the separation monitor slows the final approach near the body).
     close.at_target_m = 0.004;

@@ -156,6 +156,8 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   const TargetView& target = *in.target;
   out.perception.goal = goal_;
   out.near_human = true;
+  // Candidates far from the frozen grasp point are not the target (perception gates on it).
+  out.perception.p_world_expected = ctx.board.p_world_grasp;
   // While the camera still sees the target (beyond its minimum range) a slow drift is followed.
   if (target.seen)
     ctx.board.p_world_grasp = target.p_world_mean;

@@ -150,7 +150,9 @@ Eigen::Isometry3d home(const PhaseContext& ctx, const PhaseInputs&) {
 
 PhaseList fromHumanPhases() {
   PhaseList phases;
-  phases.push_back(std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25));
+  // Home faces the person: raising from it is a move in front of the human.
+  phases.push_back(
+      std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman));
   phases.push_back(std::make_unique<FindTargetPhase>(
       "find-object", QT_TRANSLATE_NOOP("Announcement", "Please hold the object out to me."),
       perception::Goal::CarriedObject, &watchPose));

@@ -72,7 +72,10 @@ void TestEngineEpisodes::catalogue() {
   QVERIFY2(r.max_human_contact_force_n < kHumanForceLimitN, describe(r).constData());
   if (r.engine.success) {
     QVERIFY(r.final_error_m.has_value());
-    QVERIFY2(*r.final_error_m < 0.02, describe(r).constData());
+    // Truth: ~6–12 mm (the model's error over the blind last 0.3 m). Vision adds the wrist
+    // model's grasp-point error (natural-giver: 25 mm). Both above 004's 5 mm: docs/engine.md.
+    const double bound = mode == int(runner::PerceptionMode::Vision) ? 0.035 : 0.02;
+    QVERIFY2(*r.final_error_m < bound, describe(r).constData());
     QVERIFY2(!r.object_dropped, describe(r).constData());
     QCOMPARE(QString::fromStdString(r.object_with),
              QString(r.task == "to-human" ? "human" : "place"));

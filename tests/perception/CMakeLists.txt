@@ -6,3 +6,10 @@ handover_add_test(test_perception_vision SOURCES test_perception_vision.cpp
 # Exploration aid, not a test: one view through VisionPerception, with overlays.
 add_executable(explore_perception explore_perception.cpp)
 target_link_libraries(explore_perception PRIVATE perception_fixture)
+# Debugging aid, not a test: an episode in vision mode, every frame compared with the truth.
+add_executable(replay_vision_episode replay_vision_episode.cpp)
+target_link_libraries(replay_vision_episode PRIVATE handover_episode handover_perception)
+# Where the engine's vision episodes failed: false targets far from the expected hand, the own
+# track, the arm kept out of SF_body.
+handover_add_test(test_perception_expected SOURCES test_perception_expected.cpp
+  LIBS perception_fixture LABELS quick)
