@@ -106,12 +106,7 @@ void Engine::start(const TaskSpec& task, double now_s) {
   phases_ = task.kind == TaskKind::ToHuman ? toHumanPhases() : fromHumanPhases();
   guard_.gripper(GripperCommand{settings_.open_width_m, settings_.grip_force_n},
                  supervisor_.verdict());
-  PhaseInputs in;
-  in.now_s = now_s;
-  in.state = &state_;
-  in.arm = &arm_;
-  in.target = &target_;
-  in.skeleton = &skeleton_;
+  const PhaseInputs in = inputsAt(now_s);
   post(EngineEvent::Kind::Status, now_s,
        std::string("task ") + taskKindName(task.kind) + " object " + task.object.name +
            (task.kind == TaskKind::FromHuman ? " place " + task.place.name : std::string()));
@@ -123,6 +118,16 @@ std::optional<std::pair<std::string, std::string>> Engine::pendingFailure() cons
   if (!in_safe_end_)
     return std::nullopt;
   return std::make_pair(pending_failure_, pending_detail_);
+}
+
+PhaseInputs Engine::inputsAt(double now_s) const {
+  PhaseInputs in;
+  in.now_s = now_s;
+  in.state = &state_;
+  in.arm = &arm_;
+  in.target = &target_;
+  in.skeleton = &skeleton_;
+  return in;
 }
 
 void Engine::cancel() {
@@ -165,12 +170,7 @@ void Engine::startSafeEnd(double now_s, std::string failure, std::string detail)
   pending_detail_ = std::move(detail);
   in_safe_end_ = true;
   phases_ = safeEndPhases();
-  PhaseInputs in;
-  in.now_s = now_s;
-  in.state = &state_;
-  in.arm = &arm_;
-  in.target = &target_;
-  in.skeleton = &skeleton_;
+  const PhaseInputs in = inputsAt(now_s);
   enterPhase(0, now_s, in);
 }
 
@@ -283,15 +283,10 @@ void Engine::update(double now_s) {
   const Wrench& f = force_.update(state_.wrench_sensor, arm_.T_world_sensor.linear(), dt);
   outcome_.max_wrist_force_n = std::max(outcome_.max_wrist_force_n, f.head<3>().norm());
 
-  PhaseInputs in;
-  in.now_s = now_s;
+  PhaseInputs in = inputsAt(now_s);
   in.in_phase_s = now_s - phase_started_s_;
   in.dt_s = dt;
-  in.state = &state_;
-  in.arm = &arm_;
   in.f_ext_world = f;
-  in.target = &target_;
-  in.skeleton = &skeleton_;
 
   if (cancel_requested_ && !in_safe_end_) {
     cancel_requested_ = false;

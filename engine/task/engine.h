@@ -83,6 +83,8 @@ class Engine {
   const control::ArmModel& model() const { return model_; }
 
  private:
+  /// What every phase reads this cycle (the per-cycle fields are filled by update()).
+  PhaseInputs inputsAt(double now_s) const;
   void enterPhase(std::size_t index, double now_s, const PhaseInputs& in);
   void endEpisode(double now_s, std::string failure, std::string detail);
   void startSafeEnd(double now_s, std::string failure, std::string detail);

@@ -17,6 +17,10 @@ Eigen::Isometry3d watchPose(const PhaseContext& ctx, const PhaseInputs&) {
   return makePose(ctx.board.T_world_home.linear(), Eigen::Vector3d(0.25, 0.08, 0.88));
 }
 
+Eigen::Isometry3d homePose(const PhaseContext& ctx, const PhaseInputs&) {
+  return ctx.board.T_world_home;
+}
+
 Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs&) {
   Eigen::Isometry3d T = ctx.board.T_world_home;
   T.translation().z() += 0.30;

@@ -19,6 +19,8 @@ using PoseFn = Eigen::Isometry3d (*)(const PhaseContext&, const PhaseInputs&);
 /// their hands out (docs/scenarios.md: the palm ~0.65 m from the base, 0.80 m above it), so the
 /// camera sees them from beyond the Kinect's 0.4 m minimum range.
 Eigen::Isometry3d watchPose(const PhaseContext& ctx, const PhaseInputs& in);
+/// Where the episode started (the robot's home).
+Eigen::Isometry3d homePose(const PhaseContext& ctx, const PhaseInputs& in);
 /// Home raised by 0.3 m: the RX90's elbow is near J3's limit at home, so every move starts up.
 Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs& in);
 

@@ -84,13 +84,9 @@ Eigen::Isometry3d abovePlace(const PhaseContext& ctx, const PhaseInputs&, double
   const PlaceInfo& place = ctx.task.place;
   const double yaw = std::atan2(place.p_world.y(), place.p_world.x());
   const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), yaw);
-  const Eigen::Vector3d size = ctx.task.object.size_m;
-  // The grip is on the object's upper band near its face: its centre lies ahead of the tcp
-  // and its bottom below.
-  const double ahead = std::max(0.0, 0.5 * size.x() - kGraspDepthM);
-  const double below = std::max(0.02, size.z() - 0.03);
-  Eigen::Vector3d p = place.p_world - R.col(2) * ahead;
-  p.z() += below + clearance_m;
+  const HeldObjectOffsets held = heldObjectOffsets(ctx.task.object.size_m);
+  Eigen::Vector3d p = place.p_world - R.col(2) * held.ahead_m;
+  p.z() += held.below_m + clearance_m;
   return makePose(R, p);
 }
 
@@ -142,10 +138,6 @@ Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {
   return T;
 }
 
-Eigen::Isometry3d home(const PhaseContext& ctx, const PhaseInputs&) {
-  return ctx.board.T_world_home;
-}
-
 }  // namespace
 
 PhaseList fromHumanPhases() {
@@ -172,8 +164,8 @@ PhaseList fromHumanPhases() {
   phases.push_back(std::make_unique<PutDownPhase>());
   phases.push_back(std::make_unique<ReleasePhase>(nullptr, false));
   phases.push_back(std::make_unique<MovePhase>("clear", nullptr, &upFromPlace, 0.15));
-  phases.push_back(
-      std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."), &home, 0.25));
+  phases.push_back(std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."),
+                                               &homePose, 0.25));
   return phases;
 }
 

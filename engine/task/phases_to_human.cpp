@@ -90,11 +90,9 @@ Eigen::Isometry3d liftObject(const PhaseContext& ctx, const PhaseInputs&) {
 /// The palm goes under the object's centre, its surface 1 cm below the object's bottom.
 Eigen::Vector3d overPalm(const PhaseContext& ctx, const PhaseInputs&) {
   const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
-  const Eigen::Vector3d size = ctx.task.object.size_m;
-  const double ahead = std::max(0.0, 0.5 * size.x() - kGraspDepthM);
-  const double below = std::max(0.02, size.z() - 0.03);
+  const HeldObjectOffsets held = heldObjectOffsets(ctx.task.object.size_m);
   // The tracked hand point is the palm's middle, ~1.5 cm under its surface.
-  return -R.col(2) * ahead + Eigen::Vector3d(0, 0, below + 0.015 + 0.03);
+  return -R.col(2) * held.ahead_m + Eigen::Vector3d(0, 0, held.below_m + 0.015 + 0.03);
 }
 
 /// While tracking the hand the tcp stays 10 cm above the palm: the palm is then ~0.18 m below
@@ -196,10 +194,6 @@ Eigen::Isometry3d backOff(const PhaseContext&, const PhaseInputs& in) {
   return T;
 }
 
-Eigen::Isometry3d home(const PhaseContext& ctx, const PhaseInputs&) {
-  return ctx.board.T_world_home;
-}
-
 }  // namespace
 
 PhaseList toHumanPhases() {
@@ -232,8 +226,8 @@ PhaseList toHumanPhases() {
   phases.push_back(std::make_unique<ReleasePhase>(nullptr, true));
   phases.push_back(std::make_unique<MovePhase>("back-off", nullptr, &backOff, 0.15,
                                                MovePhase::kRetreat | MovePhase::kNearHuman));
-  phases.push_back(
-      std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."), &home, 0.25));
+  phases.push_back(std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."),
+                                               &homePose, 0.25));
   return phases;
 }
 
