@@ -80,125 +80,176 @@ bool EpisodeResult::matchesExpected() const {
   return expected_outcome == "success" ? engine.success : engine.failure == expected_outcome;
 }
 
-EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer) {
+struct EpisodeRun::Parts {
+  explicit Parts(const EpisodeOptions& options) : o(options) {}
+  EpisodeOptions o;
   sim::Scenario scenario;
+  task::Workcell cell;
+  task::TaskSpec spec;
+  std::unique_ptr<sim::SimWorld> world;
+  std::unique_ptr<sim::SimRobotLink> link;
+  std::unique_ptr<perception::Perception> perception;
+  std::unique_ptr<task::Engine> engine;
+  EpisodeResult result;
+  int steps_per_cycle = 1;
+  double end_s = 0.0;
+  std::string last_phase;
+  double held_object_force_n = 0.0;
+  bool cancel_sent = false;
+  bool started = false;
+  bool finished = false;
+};
+
+EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>(o)) {
+  Parts& p = *parts_;
   try {
-    scenario = sim::loadScenario(o.scenario);
+    p.scenario = sim::loadScenario(o.scenario);
   } catch (const sim::ScenarioError& e) {
     throw std::invalid_argument(std::string("--scenario: ") + e.what());
   }
-  const task::Workcell cell = task::loadWorkcell();
-  const task::TaskSpec spec = resolveTask(o, scenario, cell);
+  p.cell = task::loadWorkcell();
+  p.spec = resolveTask(o, p.scenario, p.cell);
   // The human holds, or the table carries, the object the operator named.
-  scenario.object = std::to_string(spec.object.id);
+  p.scenario.object = std::to_string(p.spec.object.id);
 
   sim::SimWorldOptions world_options;
   world_options.seed = o.seed;
-  sim::SimWorld world(scenario, world_options);
+  p.world = std::make_unique<sim::SimWorld>(p.scenario, world_options);
   sim::SimLinkOptions link_options;
-  link_options.render_frames = o.perception == PerceptionMode::Vision;
-  sim::SimRobotLink link(world, link_options);
+  link_options.render_frames = o.perception == PerceptionMode::Vision || o.render_frames;
+  p.link = std::make_unique<sim::SimRobotLink>(*p.world, link_options);
 
-  std::unique_ptr<perception::Perception> perception;
   if (o.perception == PerceptionMode::Vision) {
 #ifdef HANDOVER_HAVE_VISION_PERCEPTION
-    perception = std::make_unique<perception::VisionPerception>();
+    p.perception = std::make_unique<perception::VisionPerception>();
 #else
     throw std::invalid_argument("--perception vision: this build has no vision perception");
 #endif
   } else {
-    perception = std::make_unique<sim::TruthPerception>(world, world.seed() ^ 0x7a07ULL);
+    p.perception = std::make_unique<sim::TruthPerception>(*p.world, p.world->seed() ^ 0x7a07ULL);
   }
   control::ArmModel model =
       control::loadArmModel(o.arm_model.empty() ? control::defaultArmModelPath() : o.arm_model);
 
   task::EngineSettings settings = o.settings;
-  settings.table_top_z_m = cell.table_top_z_m;
-  task::Engine engine(link, *perception, std::move(model), settings);
+  settings.table_top_z_m = p.cell.table_top_z_m;
+  p.engine = std::make_unique<task::Engine>(*p.link, *p.perception, std::move(model), settings);
 
-  EpisodeResult result;
-  result.scenario = scenario.name;
-  result.expected_outcome = scenario.expected_outcome;
-  result.task = task::taskKindName(spec.kind);
-  result.object = spec.object.name;
-  result.place = spec.place.name;
-  result.perception = perceptionModeName(o.perception);
-  result.seed = world.seed();
+  EpisodeResult& r = p.result;
+  r.scenario = p.scenario.name;
+  r.expected_outcome = p.scenario.expected_outcome;
+  r.task = task::taskKindName(p.spec.kind);
+  r.object = p.spec.object.name;
+  r.place = p.spec.place.name;
+  r.perception = perceptionModeName(o.perception);
+  r.seed = p.world->seed();
 
-  const int steps_per_cycle =
-      std::max(1, static_cast<int>(std::lround(settings.control_period_s / world.dt_s())));
-  const double end_s = o.max_duration_s.value_or(scenario.duration_s);
+  p.steps_per_cycle =
+      std::max(1, static_cast<int>(std::lround(settings.control_period_s / p.world->dt_s())));
+  p.end_s = o.max_duration_s.value_or(p.scenario.duration_s);
+}
+
+EpisodeRun::~EpisodeRun() = default;
+
+task::Engine& EpisodeRun::engine() { return *parts_->engine; }
+const task::Engine& EpisodeRun::engine() const { return *parts_->engine; }
+RobotLink& EpisodeRun::link() { return *parts_->link; }
+perception::Perception& EpisodeRun::perception() { return *parts_->perception; }
+sim::SimWorld& EpisodeRun::world() { return *parts_->world; }
+double EpisodeRun::now_s() const { return parts_->world->time_s(); }
+const task::TaskSpec& EpisodeRun::task() const { return parts_->spec; }
+const std::string& EpisodeRun::scenarioName() const { return parts_->scenario.name; }
+
+void EpisodeRun::start() {
+  Parts& p = *parts_;
   // The controller has booted and its sensors read before the engine connects (the wrist
   // sensor is tared at start).
-  while (world.time_s() < 0.2)
-    link.step();
-  engine.start(spec, link.now_s());
-  std::string last_phase;
-  double held_object_force_n = 0.0;
-  bool cancel_sent = false;
-  while (!engine.finished() && world.time_s() < end_s) {
-    for (int i = 0; i < steps_per_cycle; ++i)
-      link.step();
-    if (o.cancel_at_s && world.time_s() >= *o.cancel_at_s && !cancel_sent) {
-      engine.cancel();
-      cancel_sent = true;
-    }
-    if (o.time_engine) {
-      const bool frame_due = link.frameWaiting();
-      const auto t0 = std::chrono::steady_clock::now();
-      engine.update(link.now_s());
-      const double us =
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-      (frame_due ? result.frame_cycle_us : result.engine_cycle_us).push_back(us);
-    } else {
-      engine.update(link.now_s());
-    }
-    const std::string phase = engine.phaseName();
-    // At every close (a retry closes again): the last one is the grasp that held.
-    if (phase == "close" && last_phase != "close") {
-      // Truth: where the pads' centre is against where a centred grip goes.
-      const sim::SimObject& object = world.taskObject();
-      const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
-      const Eigen::Vector3d approach = T_tcp.linear().col(2);
-      const Eigen::Vector3d grasp = sim::trueGraspCentre(object, approach) + approach * 0.02;
-      result.final_error_m = (T_tcp.translation() - grasp).norm();
-      if (getenv("HANDOVER_DEBUG_GRASP")) {
-        const Eigen::Vector3d e = T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
-        std::fprintf(stderr, "grasp error in the tool frame: %.4f %.4f %.4f m\n", e.x(), e.y(), e.z());
-      }
-    }
-    last_phase = phase;
-    // The robot also pushes on the person through what it grips (not when the person knocks
-    // the object it holds against itself).
-    const bool robot_grips = world.arm().gripperForce() > 2.0 &&
-                             world.arm().gripperWidth() < world.arm().params().gripper.grip_width_m;
-    if (robot_grips) {
-      for (const sim::Contact& c : world.contacts().current()) {
-        const bool a_human = c.a->owner == sim::BodyOwner::Human;
-        const bool b_human = c.b->owner == sim::BodyOwner::Human;
-        const sim::BodyTag* other = a_human ? c.b : c.a;
-        if (a_human != b_human && other->owner == sim::BodyOwner::Object &&
-            other->object_id == world.taskObject().spec().id)
-          held_object_force_n = std::max(held_object_force_n, c.normal_force_n);
-      }
-    }
-    if (observer)
-      observer(engine);
+  while (p.world->time_s() < 0.2)
+    p.link->step();
+  p.engine->start(p.spec, p.link->now_s());
+  p.started = true;
+}
+
+void EpisodeRun::emergencyStop() {
+  parts_->engine->emergencyStop(parts_->link->now_s());
+}
+
+bool EpisodeRun::step() {
+  Parts& p = *parts_;
+  if (!p.started)
+    start();
+  if (p.engine->finished() || p.world->time_s() >= p.end_s)
+    return false;
+  sim::SimWorld& world = *p.world;
+  for (int i = 0; i < p.steps_per_cycle; ++i)
+    p.link->step();
+  if (p.o.cancel_at_s && world.time_s() >= *p.o.cancel_at_s && !p.cancel_sent) {
+    p.engine->cancel();
+    p.cancel_sent = true;
   }
-  result.engine = engine.outcome();
-  if (!engine.finished()) {
+  if (p.o.time_engine) {
+    const bool frame_due = p.link->frameWaiting();
+    const auto t0 = std::chrono::steady_clock::now();
+    p.engine->update(p.link->now_s());
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    (frame_due ? p.result.frame_cycle_us : p.result.engine_cycle_us).push_back(us);
+  } else {
+    p.engine->update(p.link->now_s());
+  }
+  const std::string phase = p.engine->phaseName();
+  // At every close (a retry closes again): the last one is the grasp that held.
+  if (phase == "close" && p.last_phase != "close") {
+    // Truth: where the pads' centre is against where a centred grip goes.
+    const sim::SimObject& object = world.taskObject();
+    const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
+    const Eigen::Vector3d approach = T_tcp.linear().col(2);
+    const Eigen::Vector3d grasp = sim::trueGraspCentre(object, approach) + approach * 0.02;
+    p.result.final_error_m = (T_tcp.translation() - grasp).norm();
+    if (getenv("HANDOVER_DEBUG_GRASP")) {
+      const Eigen::Vector3d e = T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
+      std::fprintf(stderr, "grasp error in the tool frame: %.4f %.4f %.4f m\n", e.x(), e.y(), e.z());
+    }
+  }
+  p.last_phase = phase;
+  // The robot also pushes on the person through what it grips (not when the person knocks
+  // the object it holds against itself).
+  const bool robot_grips = world.arm().gripperForce() > 2.0 &&
+                           world.arm().gripperWidth() < world.arm().params().gripper.grip_width_m;
+  if (robot_grips) {
+    for (const sim::Contact& c : world.contacts().current()) {
+      const bool a_human = c.a->owner == sim::BodyOwner::Human;
+      const bool b_human = c.b->owner == sim::BodyOwner::Human;
+      const sim::BodyTag* other = a_human ? c.b : c.a;
+      if (a_human != b_human && other->owner == sim::BodyOwner::Object &&
+          other->object_id == world.taskObject().spec().id)
+        p.held_object_force_n = std::max(p.held_object_force_n, c.normal_force_n);
+    }
+  }
+  return !p.engine->finished() && world.time_s() < p.end_s;
+}
+
+EpisodeResult EpisodeRun::finish() {
+  Parts& p = *parts_;
+  if (p.finished)
+    throw std::logic_error("EpisodeRun::finish called twice");
+  p.finished = true;
+  sim::SimWorld& world = *p.world;
+  EpisodeResult& result = p.result;
+  result.engine = p.engine->outcome();
+  if (!p.engine->finished()) {
     result.engine.finished = true;
     result.engine.success = false;
-    const auto pending = engine.pendingFailure();
+    const auto pending = p.engine->pendingFailure();
     result.engine.failure = pending ? pending->first : "timeout";
     result.engine.detail = pending ? pending->second + " (the scenario ended while backing away)"
                                    : "the scenario ended before the task did";
     result.engine.duration_s = world.time_s() - result.engine.started_s;
-    link.protectiveStop();
+    p.link->protectiveStop();
   }
   // Let the world settle a little so that where the object ends up is where it stays.
   for (int i = 0; i < 300; ++i)
-    link.step();
+    p.link->step();
   result.sim_time_s = world.time_s();
   // What the robot puts on the person: contacts between a human part and the robot (the
   // object the human holds pressing its own body is not the robot's doing).
@@ -206,10 +257,21 @@ EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer)
     if (sample.other == "robot")
       result.max_human_contact_force_n = std::max(result.max_human_contact_force_n, sample.force_n);
   result.max_human_contact_force_n =
-      std::max(result.max_human_contact_force_n, held_object_force_n);
+      std::max(result.max_human_contact_force_n, p.held_object_force_n);
   result.object_with = whereIs(world);
   result.object_dropped = result.object_with == "floor";
   return result;
+}
+
+EpisodeResult runEpisode(const EpisodeOptions& o, const CycleObserver& observer) {
+  EpisodeRun run(o);
+  run.start();
+  while (run.step())
+    if (observer)
+      observer(run.engine());
+  if (observer)
+    observer(run.engine());
+  return run.finish();
 }
 
 QJsonObject outcomeJson(const EpisodeResult& r) {

@@ -14,6 +14,10 @@
 
 #include "engine/task/engine.h"
 
+namespace handover::sim {
+class SimWorld;
+}
+
 namespace handover::runner {
 
 enum class PerceptionMode { Vision, Truth };
@@ -31,6 +35,8 @@ struct EpisodeOptions {
   /// Time each Engine::update on the wall clock (benchmarks; never in the outcome JSON, which
   /// stays deterministic).
   bool time_engine = false;
+  /// Render the eye-in-hand frames with truth perception too (the console shows them).
+  bool render_frames = false;
   task::EngineSettings settings;
 };
 
@@ -53,6 +59,39 @@ struct EpisodeResult {
 
 /// Called after every control cycle (for recording and the console).
 using CycleObserver = std::function<void(const task::Engine&)>;
+
+/// One episode, a control cycle at a time: the console steps it at its own pace (paused,
+/// real time, or as fast as the CPU allows) and reads the engine between cycles; runEpisode
+/// steps it to the end. Construction resolves and checks everything (throws like runEpisode).
+class EpisodeRun {
+ public:
+  explicit EpisodeRun(const EpisodeOptions& options);
+  ~EpisodeRun();
+  EpisodeRun(const EpisodeRun&) = delete;
+  EpisodeRun& operator=(const EpisodeRun&) = delete;
+
+  /// Boots the controller and starts the engine on the task.
+  void start();
+  /// One control cycle; false once the episode is over (the engine finished or time ran out).
+  bool step();
+  /// Settles the world and measures the truth; call once, after step() returned false.
+  EpisodeResult finish();
+
+  task::Engine& engine();
+  const task::Engine& engine() const;
+  RobotLink& link();
+  perception::Perception& perception();
+  sim::SimWorld& world();  ///< The simulator itself: the overview camera, nothing else.
+  double now_s() const;
+  const task::TaskSpec& task() const;
+  const std::string& scenarioName() const;
+  /// The operator's emergency stop: the engine stops the robot at once and ends the episode.
+  void emergencyStop();
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+};
 
 /// Throws std::invalid_argument naming the option for bad input (unknown scenario, object,
 /// place, task); runtime problems (no EGL for vision) throw std::runtime_error.

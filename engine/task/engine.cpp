@@ -134,6 +134,23 @@ void Engine::cancel() {
   cancel_requested_ = true;
 }
 
+void Engine::emergencyStop(double now_s) {
+  if (outcome_.finished || phases_.empty())
+    return;
+  guard_.stop();
+  if (phase_index_ < phases_.size()) {
+    PhaseContext ctx{settings_, model_, task_, board_, force_};
+    phases_[phase_index_]->onHalted(ctx);
+    outcome_.phase_durations_s.emplace_back(phases_[phase_index_]->name(),
+                                            now_s - phase_started_s_);
+  }
+  post(EngineEvent::Kind::SafetyTrip, now_s,
+       "emergency_stop: the operator pressed the emergency stop", EngineEvent::Priority::Urgent);
+  announce(now_s, QT_TRANSLATE_NOOP("Announcement", "Emergency stop. The robot has stopped."),
+           EngineEvent::Priority::Urgent);
+  endEpisode(now_s, "emergency_stop", "the operator pressed the emergency stop");
+}
+
 void Engine::enterPhase(std::size_t index, double now_s, const PhaseInputs& in) {
   phase_index_ = index;
   phase_started_s_ = now_s;

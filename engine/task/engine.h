@@ -68,6 +68,9 @@ class Engine {
   void start(const TaskSpec& task, double now_s);
   /// The operator's cancel: the episode ends as "cancelled" after a safe end.
   void cancel();
+  /// The operator's emergency stop: a protective stop at once, no safe end (nothing moves
+  /// after it, not even a retreat); the episode ends as "emergency_stop".
+  void emergencyStop(double now_s);
   /// One control cycle; call every settings().control_period_s on the handed clock.
   void update(double now_s);
 
@@ -81,6 +84,18 @@ class Engine {
   const char* phaseName() const;
   const EngineSettings& settings() const { return settings_; }
   const control::ArmModel& model() const { return model_; }
+  /// The last camera frame the engine read (its camera pose by the engine's model), and the
+  /// percept perception made of it: the console's camera panes.
+  const CameraFrame& lastFrame() const { return frame_; }
+  const perception::Percept* lastPercept() const {
+    return have_percept_ ? &last_percept_ : nullptr;
+  }
+  const perception::Request& perceptionRequest() const { return request_; }
+  const TargetView& target() const { return target_; }
+  const RobotState& robotState() const { return state_; }
+  const control::ArmData& arm() const { return arm_; }
+  const safety::SafetyVerdict& verdict() const { return supervisor_.verdict(); }
+  const safety::SafetySettings& safetySettings() const { return supervisor_.settings(); }
 
  private:
   /// What every phase reads this cycle (the per-cycle fields are filled by update()).

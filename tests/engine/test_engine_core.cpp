@@ -169,6 +169,44 @@ class TestEngineCore : public QObject {
     QCOMPARE(QString::fromStdString(c.engine.announcements.back()),
              QString("Cancelled. I am stopping."));
   }
+
+  void emergencyStopHaltsAtOnce() {
+    // The operator's emergency stop mid-approach: the episode ends in the same cycle as
+    // "emergency_stop", the robot gets a protective stop and stays where it is (no retreat),
+    // and the engine reports it as an urgent safety event with its announcement.
+    runner::EpisodeRun run(truthOptions("natural-giver"));
+    run.start();
+    while (run.step() && std::string(run.engine().phaseName()) != "approach") {
+    }
+    QCOMPARE(std::string(run.engine().phaseName()), std::string("approach"));
+    const double approach_s = run.now_s();
+    while (run.step() && run.now_s() < approach_s + 0.5) {
+    }
+    run.engine().drainEvents();
+    RobotState before;
+    QVERIFY(run.link().readState(before));
+    QVERIFY(before.qd.norm() > 1e-3);  // it was moving
+    run.emergencyStop();
+    QVERIFY(run.engine().finished());
+    QCOMPARE(run.engine().outcome().failure, std::string("emergency_stop"));
+    bool trip = false;
+    for (const task::EngineEvent& e : run.engine().drainEvents())
+      trip = trip || (e.kind == task::EngineEvent::Kind::SafetyTrip &&
+                      e.priority == task::EngineEvent::Priority::Urgent &&
+                      e.text.find("emergency_stop") == 0);
+    QVERIFY(trip);
+    QCOMPARE(run.engine().outcome().announcements.back(),
+             std::string("Emergency stop. The robot has stopped."));
+    QVERIFY(!run.step());  // nothing runs after it
+    const runner::EpisodeResult r = run.finish();
+    RobotState after;
+    QVERIFY(run.link().readState(after));
+    // Braking from the approach speed, then still: well under a centimetre.
+    QVERIFY2((after.T_world_tcp.translation() - before.T_world_tcp.translation()).norm() < 0.01,
+             json(r).constData());
+    QVERIFY(after.qd.norm() < 1e-3);
+    QCOMPARE(QString::fromStdString(r.object_with), QString("human"));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestEngineCore)
