@@ -23,3 +23,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_episode.cpp)
   add_executable(bench_episode bench_episode.cpp)
   target_link_libraries(bench_episode PRIVATE handover_episode)
 endif()
+
+# Console: the GUI thread's load with panes at 30 fps and 1 kHz force data; event latency.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_console.cpp AND TARGET handover_console_app)
+  add_executable(bench_console bench_console.cpp)
+  target_link_libraries(bench_console PRIVATE handover_console_app)
+endif()

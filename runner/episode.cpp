@@ -151,14 +151,30 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
 
 EpisodeRun::~EpisodeRun() = default;
 
-task::Engine& EpisodeRun::engine() { return *parts_->engine; }
-const task::Engine& EpisodeRun::engine() const { return *parts_->engine; }
-RobotLink& EpisodeRun::link() { return *parts_->link; }
-perception::Perception& EpisodeRun::perception() { return *parts_->perception; }
-sim::SimWorld& EpisodeRun::world() { return *parts_->world; }
-double EpisodeRun::now_s() const { return parts_->world->time_s(); }
-const task::TaskSpec& EpisodeRun::task() const { return parts_->spec; }
-const std::string& EpisodeRun::scenarioName() const { return parts_->scenario.name; }
+task::Engine& EpisodeRun::engine() {
+  return *parts_->engine;
+}
+const task::Engine& EpisodeRun::engine() const {
+  return *parts_->engine;
+}
+RobotLink& EpisodeRun::link() {
+  return *parts_->link;
+}
+perception::Perception& EpisodeRun::perception() {
+  return *parts_->perception;
+}
+sim::SimWorld& EpisodeRun::world() {
+  return *parts_->world;
+}
+double EpisodeRun::now_s() const {
+  return parts_->world->time_s();
+}
+const task::TaskSpec& EpisodeRun::task() const {
+  return parts_->spec;
+}
+const std::string& EpisodeRun::scenarioName() const {
+  return parts_->scenario.name;
+}
 
 void EpisodeRun::start() {
   Parts& p = *parts_;
@@ -208,7 +224,8 @@ bool EpisodeRun::step() {
     p.result.final_error_m = (T_tcp.translation() - grasp).norm();
     if (getenv("HANDOVER_DEBUG_GRASP")) {
       const Eigen::Vector3d e = T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
-      std::fprintf(stderr, "grasp error in the tool frame: %.4f %.4f %.4f m\n", e.x(), e.y(), e.z());
+      std::fprintf(stderr, "grasp error in the tool frame: %.4f %.4f %.4f m\n", e.x(), e.y(),
+                   e.z());
     }
   }
   p.last_phase = phase;

@@ -109,6 +109,15 @@ class VisionPerception : public Perception {
   /// What the last frame's detectors gave (tests, diagnostics).
   /// The wrist model's result on the last frame, or nullptr when it did not run.
   const vision::WristDetection* wristDetection() const { return wrist_last_; }
+  /// The surface detector's result on the last frame (SurfaceObject goal), or nullptr when it
+  /// did not run on it (another goal, an unusable frame, an object not in the database).
+  const vision::SurfaceDetection* surfaceDetection() const {
+    const vision::SurfaceDetection& d = surface_.last();
+    return last_goal_ == Goal::SurfaceObject && surface_.hasTarget() && d.stamp_s == out_.stamp_s &&
+                   !out_.frame_invalid
+               ? &d
+               : nullptr;
+  }
   const FingersInGraspArea& fingersCheck() const { return fingers_; }
   const BodyProximity& bodyProximity() const { return body_.last(); }
   /// Which detector the last percept's target came from ("wrist", "skin", "surface", "").

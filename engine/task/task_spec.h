@@ -15,7 +15,9 @@ struct ObjectInfo {
   std::string name;
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< Box x,y,z; a cylinder's diameter twice.
   double mass_kg = 0.0;
-  bool textured = false;  ///< SIFT can find it on a surface (000 §3A).
+  bool textured = false;      ///< SIFT can find it on a surface (000 §3A).
+  std::string shape = "box";  ///< "box" or "cylinder" (objects.json), for the console's swatch.
+  Eigen::Vector3d colour_rgb = Eigen::Vector3d::Constant(0.5);  ///< 0–1, objects.json colour_rgb.
 };
 
 /// A place the robot can put an object down (from-human's target).
@@ -23,6 +25,7 @@ struct PlaceInfo {
   int id = -1;
   std::string name;
   Eigen::Vector3d p_world = Eigen::Vector3d::Zero();  ///< Centre of the spot on the surface.
+  std::string description;  ///< places.json's, for the operator (may be empty).
 };
 
 struct TaskSpec {

@@ -105,6 +105,11 @@ Workcell loadWorkcell(const std::filesystem::path& dir) {
     info.size_m = cylinder ? Eigen::Vector3d(size.x(), size.x(), size.y()) : size;
     info.mass_kg = o.value("mass_kg").toDouble();
     info.textured = o.value("textured").toBool();
+    info.shape = cylinder ? "cylinder" : "box";
+    if (o.contains(QLatin1String("colour_rgb")))
+      info.colour_rgb = vector3(objects_file, where + ".colour_rgb", o.value("colour_rgb"), 3)
+                            .cwiseMax(0.0)
+                            .cwiseMin(1.0);
     cell.objects.push_back(std::move(info));
   }
   const auto places_file = dir / "places.json";
@@ -118,6 +123,7 @@ Workcell loadWorkcell(const std::filesystem::path& dir) {
     place.id = o.value("id").toInt();
     place.name = o.value("name").toString().toStdString();
     place.p_world = vector3(places_file, where + ".position_m", o.value("position_m"), 3);
+    place.description = o.value("description").toString().toStdString();
     cell.places.push_back(std::move(place));
   }
   return cell;

@@ -1,0 +1,115 @@
+#pragma once
+// The console's window: lays the panes out in docks around the camera panes, owns the engine's
+// worker thread, and moves data from the store to the panes on one coalescing timer (≤ 30 Hz).
+// It holds no logic of its own beyond wiring: every pane is a self-contained widget.
+
+#include <QMainWindow>
+#include <QPointer>
+#include <QThread>
+#include <array>
+#include <memory>
+
+#include "engine/task/workcell.h"
+#include "gui/app/console_options.h"
+#include "gui/session/session_store.h"
+
+class QAction;
+class QLabel;
+class QSettings;
+class QTimer;
+
+namespace handover::console {
+
+class CameraPane;
+class ConnectionPane;
+class EngineSession;
+class ForcePlot;
+class LogPane;
+class ParametersPane;
+class PhaseStrip;
+class TaskPanel;
+class TrackingErrorPlot;
+struct TaskChoice;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// `settings` outlives the window; the window restores its layout and choices from it and
+  /// saves them when it closes.
+  MainWindow(const ConsoleOptions& options, QSettings& settings, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // The operator's commands (also the toolbar's, menus' and shortcuts').
+  void startTask();
+  void togglePause();
+  void abortTask();
+  void emergencyStop();
+
+  SessionState sessionState() const { return state_; }
+  /// The last message shown to the operator in the message bar ("" when none).
+  QString operatorMessage() const;
+  /// How the last episode ended (empty before the first ends).
+  const std::optional<SessionOutcome>& lastOutcome() const { return outcome_; }
+  /// Steady-clock ns from an engine event's posting to the tick that showed it (bench).
+  const std::vector<qint64>& eventLatenciesNs() const { return event_latencies_ns_; }
+
+  // The panes, for tests.
+  TaskPanel* taskPanel() const { return task_panel_; }
+  ConnectionPane* connectionPane() const { return connection_; }
+  ParametersPane* parametersPane() const { return parameters_; }
+  PhaseStrip* phaseStrip() const { return phases_; }
+  LogPane* logPane() const { return log_; }
+  TrackingErrorPlot* trackingErrorPlot() const { return error_plot_; }
+  ForcePlot* forcePlot() const { return force_plot_; }
+  CameraPane* cameraPane(Pane pane) const { return cameras_[static_cast<int>(pane)]; }
+  QAction* emergencyStopAction() const { return estop_action_; }
+  /// The store the worker writes (benchmarks feed it directly).
+  SessionStore& store() { return store_; }
+  /// Takes what is new from the store and shows it (the timer calls it; tests may too).
+  void refresh();
+
+ signals:
+  void stateChanged(handover::console::SessionState state);
+  void episodeEnded(bool success);
+  /// A start was refused (bad input, already running): the message bar says why.
+  void startRejected(const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildPanes();
+  void buildActions();
+  void restoreLayout();
+  void saveLayout();
+  void showMessage(const QString& text, bool error);
+  void onStartFailed(const QString& message);
+  void setState(SessionState state);
+
+  const ConsoleOptions options_;
+  QSettings& settings_;
+  task::Workcell workcell_;
+  SessionStore store_;
+  QThread worker_thread_;
+  QPointer<EngineSession> session_;
+  SessionUpdate update_;
+  SessionState state_ = SessionState::Idle;
+  std::optional<SessionOutcome> outcome_;
+  std::vector<qint64> event_latencies_ns_;
+
+  QTimer* refresh_timer_ = nullptr;
+  TaskPanel* task_panel_ = nullptr;
+  ConnectionPane* connection_ = nullptr;
+  ParametersPane* parameters_ = nullptr;
+  PhaseStrip* phases_ = nullptr;
+  LogPane* log_ = nullptr;
+  TrackingErrorPlot* error_plot_ = nullptr;
+  ForcePlot* force_plot_ = nullptr;
+  std::array<CameraPane*, kPaneCount> cameras_{};
+  QLabel* message_bar_ = nullptr;
+  QLabel* state_label_ = nullptr;
+  QAction* estop_action_ = nullptr;
+};
+
+}  // namespace handover::console

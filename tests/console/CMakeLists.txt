@@ -1,0 +1,16 @@
+# The console's suites. Each helper-sized piece has its own; the window's own suite drives a
+# whole episode through the real window (offscreen).
+foreach(suite plots frame_views panels task_panel)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_console_${suite}.cpp)
+    handover_add_test(test_console_${suite} SOURCES test_console_${suite}.cpp
+      LIBS handover_console_widgets vision_scene)
+  endif()
+endforeach()
+
+handover_add_test(test_console_window SOURCES test_console_window.cpp
+  LIBS handover_console_app TIMEOUT 900)
+target_compile_definitions(test_console_window PRIVATE
+  HANDOVER_ARTEFACT_DIR="${CMAKE_BINARY_DIR}/test-artefacts")
+
+handover_add_test(test_console_session SOURCES test_console_session.cpp
+  LIBS handover_console_session)
