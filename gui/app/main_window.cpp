@@ -107,6 +107,7 @@ void MainWindow::buildPanes() {
   grid->addWidget(cameras_[1], 0, 1);
   grid->addWidget(cameras_[2], 1, 0);
   grid->addWidget(cameras_[3], 1, 1);
+  central->setMinimumSize(2 * 280, 2 * 210);  // two 4:3 panes a row, readable
   auto* column = new QWidget(this);
   auto* v = new QVBoxLayout(column);
   v->setContentsMargins(0, 0, 0, 0);
@@ -195,7 +196,9 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::restoreLayout() {
-  restoreGeometry(settings_.value("window/geometry").toByteArray());
+  // First start: a size where four 4:3 camera panes and the docks fit side by side.
+  if (!restoreGeometry(settings_.value("window/geometry").toByteArray()))
+    resize(1600, 1000);
   restoreState(settings_.value("window/state").toByteArray(), kLayoutVersion);
   // The saved choices first, then what the command line says.
   SessionConfig config = connection_->config();
