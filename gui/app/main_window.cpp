@@ -65,6 +65,8 @@ MainWindow::MainWindow(const ConsoleOptions& options, QSettings& settings, QWidg
   buildPanes();
   buildActions();
   restoreLayout();
+  // From now on a choice is the operator's: it replaces a bad one from the command line.
+  connect(task_panel_, &TaskPanel::choiceChanged, this, [this] { choice_error_.clear(); });
 
   auto* session = new EngineSession(store_);
   session->moveToThread(&worker_thread_);
@@ -237,8 +239,19 @@ void MainWindow::restoreLayout() {
   task_panel_->select(choice);
   if (options_.task_given && !options_.config.object.isEmpty()) {
     QString error;
-    if (!task_panel_->selectObject(options_.config.object, &error))
+    if (!task_panel_->selectObject(options_.config.object, &error)) {
+      // Never run another object than the one asked for: Start is refused until the operator
+      // picks one.
+      choice_error_ = error;
       showMessage(error, true);
+    }
+  }
+  if (options_.task_given && !options_.config.place.isEmpty()) {
+    QString error;
+    if (!task_panel_->selectPlace(options_.config.place, &error)) {
+      choice_error_ = error;
+      showMessage(error, true);
+    }
   }
 }
 
@@ -286,6 +299,12 @@ void MainWindow::onStartFailed(const QString& message) {
 void MainWindow::startTask() {
   if (state_ == SessionState::Running || state_ == SessionState::Paused) {
     const QString text = tr("A task is already running: pause or abort it first.");
+    showMessage(text, true);
+    emit startRejected(text);
+    return;
+  }
+  if (!choice_error_.isEmpty()) {
+    const QString text = tr("Cannot start: %1").arg(choice_error_);
     showMessage(text, true);
     emit startRejected(text);
     return;

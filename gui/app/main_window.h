@@ -97,6 +97,7 @@ class MainWindow : public QMainWindow {
   SessionState state_ = SessionState::Idle;
   std::optional<SessionOutcome> outcome_;
   std::vector<qint64> event_latencies_ns_;
+  QString choice_error_;  ///< The command line asked for an object or place that does not exist.
 
   QTimer* refresh_timer_ = nullptr;
   TaskPanel* task_panel_ = nullptr;

@@ -10,7 +10,9 @@ endforeach()
 handover_add_test(test_console_window SOURCES test_console_window.cpp
   LIBS handover_console_app TIMEOUT 900)
 target_compile_definitions(test_console_window PRIVATE
-  HANDOVER_ARTEFACT_DIR="${CMAKE_BINARY_DIR}/test-artefacts")
+  HANDOVER_ARTEFACT_DIR="${CMAKE_BINARY_DIR}/test-artefacts"
+  HANDOVER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(test_console_window handover-console)
 
 handover_add_test(test_console_session SOURCES test_console_session.cpp
   LIBS handover_console_session)

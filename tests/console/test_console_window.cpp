@@ -7,6 +7,8 @@
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
+#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -296,6 +298,34 @@ class TestConsoleWindow : public QObject {
       w.emergencyStop();
       QVERIFY(waitFor([&] { return w.sessionState() == SessionState::Finished; }, 20000));
     }
+  }
+
+  void autostartRunsAWholeHandoverFromTheCommandLine() {
+    // The binary as the operator starts it: --autostart runs the task at once, the window
+    // quits when it ends (exit 0 on success) and leaves its screenshot.
+    const QString png = artefactDir() + "/autostart.png";
+    QFile::remove(png);
+    QProcess p;
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(QStringLiteral(HANDOVER_BIN_DIR "/handover-console"),
+            {"--scenario", "natural-giver", "--perception", "truth", "--speed", "0", "--autostart",
+             "--quit-when-done", "--mute", "--settings", settingsFile("autostart"), "--screenshot",
+             png});
+    QVERIFY(p.waitForFinished(240000));
+    QVERIFY2(p.exitCode() == 0, p.readAll().constData());
+    QImage shot(png);
+    QVERIFY(!shot.isNull());
+    QVERIFY(shot.width() >= 800);
+    // A bad object on the command line: refused with a message, exit 2, no crash.
+    QProcess bad;
+    bad.setProcessChannelMode(QProcess::MergedChannels);
+    bad.start(QStringLiteral(HANDOVER_BIN_DIR "/handover-console"),
+              {"--object", "no-such-thing", "--task", "to-human", "--perception", "truth",
+               "--autostart", "--quit-when-done", "--settings", settingsFile("autostart-bad")});
+    QVERIFY(bad.waitForFinished(60000));
+    QCOMPARE(bad.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(bad.exitCode(), 2);
+    QVERIFY(bad.readAll().contains("no-such-thing"));
   }
 
   void optionsNameWhatIsWrong() {
