@@ -29,3 +29,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_console.cpp AND TARGET handover_cons
   add_executable(bench_console bench_console.cpp)
   target_link_libraries(bench_console PRIVATE handover_console_app)
 endif()
+
+# Voice: engine event -> first synthesised sample (issue 6: <= 50 ms median), synthesis speed.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_voice.cpp AND TARGET handover_voice)
+  add_executable(bench_voice bench_voice.cpp)
+  target_link_libraries(bench_voice PRIVATE handover_voice)
+endif()

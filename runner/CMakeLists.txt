@@ -10,4 +10,4 @@ if(TARGET handover_perception)
 endif()
 
 add_executable(handover-run handover_run_main.cpp)
-target_link_libraries(handover-run PRIVATE handover_episode)
+target_link_libraries(handover-run PRIVATE handover_episode handover_voice)

@@ -1,15 +1,20 @@
 // handover-run: one episode on the simulated workcell, headless. Prints one JSON outcome
-// (DESIGN.md "Outcome of one episode"); --record DIR also writes the time series as CSV.
+// (DESIGN.md "Outcome of one episode"); --record DIR also writes the time series as CSV and
+// each announcement as a WAV file (DIR/announce_NN_<t>s.wav, indexed in announcements.csv), in
+// the language --lang chooses.
 // Exit 0 on success, 1 when the task failed, 2 on bad input.
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QJsonDocument>
+#include <QTranslator>
 #include <cstdio>
 #include <exception>
 
 #include "runner/csv_recorder.h"
 #include "runner/episode.h"
+#include "voice/announcement_recorder.h"
+#include "voice/voice_settings.h"
 
 using namespace handover;
 
@@ -43,10 +48,16 @@ int main(int argc, char** argv) {
                                       "vision (rendered frames) or truth.", "MODE", "vision");
   const QCommandLineOption json(QStringLiteral("json"),
                                 "Print the outcome as one JSON line (the default).");
-  const QCommandLineOption record(QStringLiteral("record"), "Write DIR/timeseries.csv.", "DIR");
+  const QCommandLineOption record(
+      QStringLiteral("record"),
+      "Write DIR/timeseries.csv, and each announcement as DIR/announce_NN_<t>s.wav.", "DIR");
+  const QCommandLineOption lang(QStringLiteral("lang"),
+                                "Language of the recorded announcements: en, de or ru.", "CODE",
+                                "en");
   const QCommandLineOption arm_model(QStringLiteral("arm-model"), "The engine's arm model file.",
                                      "FILE");
-  parser.addOptions({task, object, place, scenario, seed, perception, json, record, arm_model});
+  parser.addOptions(
+      {task, object, place, scenario, seed, perception, json, record, lang, arm_model});
   if (!parser.parse(app.arguments()))
     return badInput(parser.errorText());
   if (parser.isSet("help")) {
@@ -81,16 +92,42 @@ int main(int argc, char** argv) {
   if (parser.isSet(arm_model))
     options.arm_model = parser.value(arm_model).toStdString();
 
-  runner::CsvRecorder recorder;
+  voice::VoiceSettings speech;
+  speech.language = parser.value(lang);
+  if (speech.language != QLatin1String(voice::espeakVoiceFor(speech.language)))
+    return badInput("--lang: '" + speech.language + "' is none of en, de, ru");
+  // The translations are compiled in as :/i18n/handover_<lang>.qm once they exist; until then
+  // (or for English) the announcements are said in English, with the English voice.
   const bool recording = parser.isSet(record);
+  QTranslator translator;
+  if (recording && speech.language != QLatin1String("en")) {
+    if (translator.load(":/i18n/handover_" + speech.language + ".qm")) {
+      QCoreApplication::installTranslator(&translator);
+    } else {
+      std::fprintf(stderr, "handover-run: no %s translation yet: announcements in English\n",
+                   qPrintable(speech.language));
+      speech.language = QStringLiteral("en");
+    }
+  }
+
+  runner::CsvRecorder recorder;
+  voice::AnnouncementRecorder said;
+  std::size_t announced = 0;
   try {
     const runner::EpisodeResult result =
         runner::runEpisode(options, [&](const task::Engine& engine) {
-          if (recording)
-            recorder.add(engine.telemetry());
+          if (!recording)
+            return;
+          recorder.add(engine.telemetry());
+          // New announcements this cycle, at its time (the time series' clock).
+          const auto& texts = engine.outcome().announcements;
+          for (; announced < texts.size(); ++announced)
+            said.add(engine.telemetry().stamp_s, texts[announced]);
         });
-    if (recording)
+    if (recording) {
       recorder.save(parser.value(record).toStdString());
+      said.save(parser.value(record).toStdString(), speech);
+    }
     const QByteArray line =
         QJsonDocument(runner::outcomeJson(result)).toJson(QJsonDocument::Compact);
     std::printf("%s\n", line.constData());

@@ -1,5 +1,6 @@
 # Task phases of both flows (000 Fig. 3) and the engine that runs them on a handed clock.
 add_library(handover_task STATIC
+  announcements.cpp announcements.h
   engine.cpp engine.h
   engine_events.h
   engine_settings.h

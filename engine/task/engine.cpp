@@ -1,11 +1,11 @@
 #include "engine/task/engine.h"
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 
 #include "engine/control/step_zones.h"
 #include "engine/safety/trip.h"
+#include "engine/task/announcements.h"
 #include "engine/task/phase_geometry.h"
 
 namespace handover::task {
@@ -16,26 +16,6 @@ control::ToolMass toolMassOf(const control::ArmModel& model) {
   tool.mass_kg = model.tool_mass_kg;
   tool.com_sensor = model.T_flange_sensor.inverse() * model.p_flange_tool_com_m;
   return tool;
-}
-
-const char* tripAnnouncement(safety::Trip trip) {
-  switch (trip) {
-    case safety::Trip::Body:
-      return QT_TRANSLATE_NOOP("Announcement", "Stop. You are too close to me. I am moving back.");
-    case safety::Trip::Hand:
-      return QT_TRANSLATE_NOOP("Announcement",
-                               "Stop. Your fingers are where I would grip. I will not close.");
-    case safety::Trip::Force:
-      return QT_TRANSLATE_NOOP("Announcement", "Stop. I touched something. I am moving back.");
-    case safety::Trip::VisionLost:
-      return QT_TRANSLATE_NOOP("Announcement", "I cannot see you any more. I am stopping.");
-    case safety::Trip::StaleState:
-    case safety::Trip::LinkLost:
-      return QT_TRANSLATE_NOOP("Announcement", "The connection to the robot is lost. Stopped.");
-    case safety::Trip::None:
-      break;
-  }
-  return nullptr;
 }
 
 }  // namespace
@@ -146,8 +126,7 @@ void Engine::emergencyStop(double now_s) {
   }
   post(EngineEvent::Kind::SafetyTrip, now_s,
        "emergency_stop: the operator pressed the emergency stop", EngineEvent::Priority::Urgent);
-  announce(now_s, QT_TRANSLATE_NOOP("Announcement", "Emergency stop. The robot has stopped."),
-           EngineEvent::Priority::Urgent);
+  announce(now_s, announce::kEmergencyStop, EngineEvent::Priority::Urgent);
   endEpisode(now_s, "emergency_stop", "the operator pressed the emergency stop");
 }
 
@@ -173,6 +152,8 @@ void Engine::endEpisode(double now_s, std::string failure, std::string detail) {
   guard_.stop();
   post(outcome_.success ? EngineEvent::Kind::Status : EngineEvent::Kind::Error, now_s,
        outcome_.success ? "success" : outcome_.failure + ": " + outcome_.detail);
+  if (outcome_.success)
+    announce(now_s, announce::kDone);
 }
 
 void Engine::startSafeEnd(double now_s, std::string failure, std::string detail) {
@@ -307,8 +288,7 @@ void Engine::update(double now_s) {
 
   if (cancel_requested_ && !in_safe_end_) {
     cancel_requested_ = false;
-    announce(now_s, QT_TRANSLATE_NOOP("Announcement", "Cancelled. I am stopping."),
-             EngineEvent::Priority::Urgent);
+    announce(now_s, announce::kCancelled, EngineEvent::Priority::Urgent);
     startSafeEnd(now_s, "cancelled", "the operator cancelled the task");
   }
 
@@ -341,7 +321,7 @@ void Engine::update(double now_s) {
     const std::string name(safety::tripName(verdict.trip));
     post(EngineEvent::Kind::SafetyTrip, now_s, name + ": " + verdict.reason,
          EngineEvent::Priority::Urgent);
-    announce(now_s, tripAnnouncement(verdict.trip), EngineEvent::Priority::Urgent);
+    announce(now_s, announce::forTrip(verdict.trip), EngineEvent::Priority::Urgent);
     if (verdict.trip == safety::Trip::LinkLost || verdict.trip == safety::Trip::StaleState) {
       outcome_.phase_durations_s.emplace_back(phase.name(), now_s - phase_started_s_);
       endEpisode(now_s, name, verdict.reason);
@@ -362,12 +342,15 @@ void Engine::update(double now_s) {
       phase.onHalted(ctx);
       outcome_.phase_durations_s.emplace_back(phase.name(), now_s - phase_started_s_);
       post(EngineEvent::Kind::Status, now_s, "retry from " + result.failure + ": " + result.detail);
+      announce(now_s, announce::kTryAgain);
       enterPhase(back, now_s, in);
       return;
     }
     result = PhaseResult::failed(phase.timeoutFailure(), result.detail + " (no retries left)");
   }
   if (result.status == PhaseResult::Status::Failure && !in_safe_end_) {
+    // Trips and the operator's cancel said theirs already; a phase's failure says it here.
+    announce(now_s, announce::forFailure(result.failure), EngineEvent::Priority::Urgent);
     startSafeEnd(now_s, result.failure, result.detail);  // halts the phase
     return;
   }

@@ -1,11 +1,11 @@
 // From the human (000 Fig. 3): find → track → approach → close → wait for release → carry →
 // put down → release → home.
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 
 #include "engine/control/admittance.h"
+#include "engine/task/announcements.h"
 #include "engine/task/phases.h"
 #include "engine/task/phases_common.h"
 
@@ -24,9 +24,7 @@ Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
 class WaitReleasePhase : public Phase {
  public:
   const char* name() const override { return "wait-release"; }
-  const char* announcement() const override {
-    return QT_TRANSLATE_NOOP("Announcement", "I have it. You can let go.");
-  }
+  const char* announcement() const override { return announce::kHaveItLetGo; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
     // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small.
@@ -145,12 +143,11 @@ PhaseList fromHumanPhases() {
   // Home faces the person: raising from it is a move in front of the human.
   phases.push_back(
       std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<FindTargetPhase>(
-      "find-object", QT_TRANSLATE_NOOP("Announcement", "Please hold the object out to me."),
-      perception::Goal::CarriedObject, &watchPose));
-  phases.push_back(std::make_unique<TrackPhase>(
-      "track-object", QT_TRANSLATE_NOOP("Announcement", "I see it. Please keep your hand still."),
-      perception::Goal::CarriedObject, &gripOffset, "find-object"));
+  phases.push_back(std::make_unique<FindTargetPhase>("find-object", announce::kHoldObjectOut,
+                                                     perception::Goal::CarriedObject, &watchPose));
+  phases.push_back(std::make_unique<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
+                                                perception::Goal::CarriedObject, &gripOffset,
+                                                "find-object"));
   phases.push_back(std::make_unique<ApproachPhase>("approach", perception::Goal::CarriedObject,
                                                    &gripOffset, false, "track-object"));
   phases.push_back(
@@ -158,14 +155,12 @@ PhaseList fromHumanPhases() {
   phases.push_back(std::make_unique<WaitReleasePhase>());
   phases.push_back(std::make_unique<MovePhase>("lift", nullptr, &liftBack, 0.15,
                                                MovePhase::kRetreat | MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<MovePhase>(
-      "carry", QT_TRANSLATE_NOOP("Announcement", "Thank you. I am putting it away."), &overPlace,
-      0.25));
+  phases.push_back(
+      std::make_unique<MovePhase>("carry", announce::kPuttingItAway, &overPlace, 0.25));
   phases.push_back(std::make_unique<PutDownPhase>());
   phases.push_back(std::make_unique<ReleasePhase>(nullptr, false));
   phases.push_back(std::make_unique<MovePhase>("clear", nullptr, &upFromPlace, 0.15));
-  phases.push_back(std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."),
-                                               &homePose, 0.25));
+  phases.push_back(std::make_unique<MovePhase>("home", announce::kGoingHome, &homePose, 0.25));
   return phases;
 }
 

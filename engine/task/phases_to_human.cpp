@@ -2,12 +2,12 @@
 // (000 §3B) → lift → find the load-free hand → track it → over the palm → onto the palm → wait
 // until the human takes it (pull or tap) → release → back off → home.
 
-#include <QCoreApplication>
 #include <algorithm>
 #include <cmath>
 
 #include "engine/control/admittance.h"
 #include "engine/control/tap_detector.h"
+#include "engine/task/announcements.h"
 #include "engine/task/phases.h"
 #include "engine/task/phases_common.h"
 
@@ -145,9 +145,7 @@ class OntoPalmPhase : public Phase {
 class WaitTakePhase : public Phase {
  public:
   const char* name() const override { return "wait-take"; }
-  const char* announcement() const override {
-    return QT_TRANSLATE_NOOP("Announcement", "Here it is. Please take it.");
-  }
+  const char* announcement() const override { return announce::kHereItIsTakeIt; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
     control::AdmittanceSettings a = ctx.settings.admittance;
@@ -201,24 +199,20 @@ PhaseList toHumanPhases() {
   // Home faces the person: raising from it is a move in front of the human.
   phases.push_back(
       std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<FindTargetPhase>(
-      "find-object", QT_TRANSLATE_NOOP("Announcement", "I am looking for the object."),
-      perception::Goal::SurfaceObject, &tableView));
+  phases.push_back(std::make_unique<FindTargetPhase>("find-object", announce::kLookingForObject,
+                                                     perception::Goal::SurfaceObject, &tableView));
   phases.push_back(std::make_unique<ToObjectPhase>());
   phases.push_back(std::make_unique<SurfaceGraspApproachPhase>());
   phases.push_back(std::make_unique<ClosePhase>(false, perception::Goal::SurfaceObject, nullptr));
-  phases.push_back(std::make_unique<MovePhase>(
-      "lift", QT_TRANSLATE_NOOP("Announcement", "I have the object. I am bringing it to you."),
-      &liftObject, 0.15));
+  phases.push_back(std::make_unique<MovePhase>("lift", announce::kBringingIt, &liftObject, 0.15));
   // High and from behind: straight from the table to the watch pose folds the elbow into J3's
   // limit and sweeps the object past the waiting hand.
   phases.push_back(std::make_unique<MovePhase>("to-human", nullptr, &highWaypoint, 0.25));
-  phases.push_back(std::make_unique<FindTargetPhase>(
-      "find-hand", QT_TRANSLATE_NOOP("Announcement", "Please hold out your open hand."),
-      perception::Goal::LoadFreeHand, &watchPose));
-  phases.push_back(std::make_unique<TrackPhase>(
-      "track-hand", QT_TRANSLATE_NOOP("Announcement", "I see your hand. Please keep it still."),
-      perception::Goal::LoadFreeHand, &trackAbovePalm, "find-hand"));
+  phases.push_back(std::make_unique<FindTargetPhase>("find-hand", announce::kHoldHandOut,
+                                                     perception::Goal::LoadFreeHand, &watchPose));
+  phases.push_back(std::make_unique<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
+                                                perception::Goal::LoadFreeHand, &trackAbovePalm,
+                                                "find-hand"));
   phases.push_back(std::make_unique<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand,
                                                    &overPalm, true, "track-hand"));
   phases.push_back(std::make_unique<OntoPalmPhase>());
@@ -226,8 +220,7 @@ PhaseList toHumanPhases() {
   phases.push_back(std::make_unique<ReleasePhase>(nullptr, true));
   phases.push_back(std::make_unique<MovePhase>("back-off", nullptr, &backOff, 0.15,
                                                MovePhase::kRetreat | MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<MovePhase>("home", QT_TRANSLATE_NOOP("Announcement", "Done."),
-                                               &homePose, 0.25));
+  phases.push_back(std::make_unique<MovePhase>("home", announce::kGoingHome, &homePose, 0.25));
   return phases;
 }
 
