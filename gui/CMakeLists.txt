@@ -32,7 +32,7 @@ add_library(handover_console_app STATIC
   app/main_window.cpp app/main_window.h
   app/console_options.cpp app/console_options.h
 )
-target_link_libraries(handover_console_app PUBLIC handover_console_widgets)
+target_link_libraries(handover_console_app PUBLIC handover_console_widgets handover_voice)
 
 add_executable(handover-console app/main.cpp)
 target_link_libraries(handover-console PRIVATE handover_console_app)

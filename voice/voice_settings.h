@@ -5,6 +5,8 @@
 #include <QString>
 #include <string>
 
+class QSettings;
+
 namespace handover::voice {
 
 struct VoiceSettings {
@@ -28,6 +30,11 @@ const char* espeakVoiceFor(const QString& language);
 
 /// The espeak-ng voice name for the settings: the language's voice, "+variant" if one is set.
 std::string espeakVoiceName(const VoiceSettings& settings);
+
+/// Reads the "voice/…" keys; missing or out-of-range values fall back to the defaults (a hand-
+/// edited settings file must not make the voice mute or unintelligible).
+VoiceSettings loadVoiceSettings(const QSettings& settings);
+void saveVoiceSettings(const VoiceSettings& voice, QSettings& settings);
 
 /// The languages the voice speaks, as codes.
 inline constexpr const char* kLanguages[] = {"en", "de", "ru"};

@@ -5,8 +5,11 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QLibraryInfo>
+#include <QLocale>
 #include <QSettings>
 #include <QTimer>
+#include <QTranslator>
 #include <cstdio>
 #include <memory>
 
@@ -34,9 +37,32 @@ int main(int argc, char** argv) {
           ? std::make_unique<QSettings>()
           : std::make_unique<QSettings>(options.settings_file, QSettings::IniFormat);
 
+  // One language for the window and the voice: --lang, else the saved one, else the system's
+  // when we ship it, else English (the source strings).
+  handover::console::ConsoleOptions resolved = options;
+  if (resolved.lang.isEmpty())
+    resolved.lang = settings->value("language").toString();
+  if (resolved.lang.isEmpty()) {
+    const QString system = QLocale::system().name().left(2);
+    resolved.lang = system == "de" || system == "ru" ? system : QStringLiteral("en");
+  }
+  QTranslator ours, qt_base;
+  if (resolved.lang != "en") {
+    if (!ours.load(QStringLiteral(":/i18n/handover_%1.qm").arg(resolved.lang)))
+      std::fprintf(stderr,
+                   "handover-console: no %s translation built in; the window stays English\n",
+                   qPrintable(resolved.lang));
+    else
+      QApplication::installTranslator(&ours);
+    // Qt's own dialogs and shortcuts' names, when Debian's qt6-translations-l10n is installed.
+    if (qt_base.load(QStringLiteral("qtbase_%1").arg(resolved.lang),
+                     QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+      QApplication::installTranslator(&qt_base);
+  }
+
   std::unique_ptr<MainWindow> window;
   try {
-    window = std::make_unique<MainWindow>(options, *settings);
+    window = std::make_unique<MainWindow>(resolved, *settings);
   } catch (const std::exception& e) {
     // A broken shipped resource (object database, places): say which, do not crash.
     std::fprintf(stderr, "handover-console: %s\n", e.what());

@@ -1,6 +1,7 @@
 #include "gui/app/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QCloseEvent>
 #include <QCoreApplication>
 #include <QDockWidget>
@@ -62,6 +63,14 @@ MainWindow::MainWindow(const ConsoleOptions& options, QSettings& settings, QWidg
     : QMainWindow(parent), options_(options), settings_(settings), workcell_(task::loadWorkcell()) {
   setObjectName("MainWindow");
   setWindowTitle(tr("Handover console"));
+  // The voice first: the actions show its settings. Language and mute: the command line,
+  // else what the operator chose last time.
+  voice::VoiceSettings voice_settings = voice::loadVoiceSettings(settings_);
+  if (!options_.lang.isEmpty())
+    voice_settings.language = options_.lang;
+  if (options_.mute)
+    voice_settings.muted = true;
+  voice_ = new voice::Voice(voice_settings, this);
   buildPanes();
   buildActions();
   restoreLayout();
@@ -195,6 +204,37 @@ void MainWindow::buildActions() {
   QMenu* view_menu = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : findChildren<QDockWidget*>())
     view_menu->addAction(d->toggleViewAction());
+  buildVoiceMenu(menuBar()->addMenu(tr("V&oice")));
+  bar->addAction(mute_action_);
+}
+
+void MainWindow::buildVoiceMenu(QMenu* menu) {
+  mute_action_ = menu->addAction(tr("&Mute"));
+  mute_action_->setObjectName("muteAction");
+  mute_action_->setCheckable(true);
+  mute_action_->setChecked(voice_->settings().muted);
+  mute_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+  mute_action_->setToolTip(tr("Mute the robot's voice (Ctrl+M)"));
+  connect(mute_action_, &QAction::toggled, this, [this](bool muted) { voice_->setMuted(muted); });
+  menu->addSeparator();
+  // The voice changes language at once; the window's texts with the next start (Qt widgets
+  // are translated when they are built).
+  auto* languages = new QActionGroup(menu);
+  const std::pair<const char*, QString> names[] = {{"en", QStringLiteral("English")},
+                                                   {"de", QStringLiteral("Deutsch")},
+                                                   {"ru", QStringLiteral("Русский")}};
+  for (const auto& [code, name] : names) {
+    QAction* a = menu->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(voice_->settings().language == QLatin1String(code));
+    a->setData(QString::fromLatin1(code));
+    languages->addAction(a);
+  }
+  connect(languages, &QActionGroup::triggered, this, [this](QAction* a) {
+    voice_->setLanguage(a->data().toString());
+    showMessage(tr("The voice speaks %1 now; the window follows at the next start.").arg(a->text()),
+                false);
+  });
 }
 
 void MainWindow::restoreLayout() {
@@ -267,6 +307,7 @@ void MainWindow::saveLayout() {
   settings_.setValue("task/kind", choice.task);
   settings_.setValue("task/object", choice.object);
   settings_.setValue("task/place", choice.place);
+  voice::saveVoiceSettings(voice_->settings(), settings_);
   settings_.sync();
 }
 
@@ -369,9 +410,12 @@ void MainWindow::refresh() {
       const task::EngineEvent& ev = e.event;
       if (ev.kind == task::EngineEvent::Kind::PhaseChanged)
         phases_->phaseChanged(ev.text, ev.stamp_s);
-      else if (ev.kind == task::EngineEvent::Kind::Announcement)
+      else if (ev.kind == task::EngineEvent::Kind::Announcement) {
+        // Shown always (the banner is for those who cannot hear it), said unless muted.
         phases_->setAnnouncement(QCoreApplication::translate("Announcement", ev.text.c_str()),
                                  ev.priority == task::EngineEvent::Priority::Urgent);
+        voice_->onEngineEvent(ev);
+      }
     }
     const qint64 now_ns = steadyNowNs();
     if (event_latencies_ns_.size() < 100000)

@@ -12,9 +12,11 @@
 #include "engine/task/workcell.h"
 #include "gui/app/console_options.h"
 #include "gui/session/session_store.h"
+#include "voice/voice.h"
 
 class QAction;
 class QLabel;
+class QMenu;
 class QSettings;
 class QTimer;
 
@@ -64,6 +66,8 @@ class MainWindow : public QMainWindow {
   ForcePlot* forcePlot() const { return force_plot_; }
   CameraPane* cameraPane(Pane pane) const { return cameras_[static_cast<int>(pane)]; }
   QAction* emergencyStopAction() const { return estop_action_; }
+  QAction* muteAction() const { return mute_action_; }
+  voice::Voice& voice() { return *voice_; }
   /// The store the worker writes (benchmarks feed it directly).
   SessionStore& store() { return store_; }
   /// Takes what is new from the store and shows it (the timer calls it; tests may too).
@@ -81,6 +85,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildPanes();
   void buildActions();
+  void buildVoiceMenu(QMenu* menu);
   void restoreLayout();
   void saveLayout();
   void showMessage(const QString& text, bool error);
@@ -111,6 +116,8 @@ class MainWindow : public QMainWindow {
   QLabel* message_bar_ = nullptr;
   QLabel* state_label_ = nullptr;
   QAction* estop_action_ = nullptr;
+  QAction* mute_action_ = nullptr;
+  voice::Voice* voice_ = nullptr;
 };
 
 }  // namespace handover::console

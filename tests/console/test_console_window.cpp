@@ -140,6 +140,31 @@ class TestConsoleWindow : public QObject {
                qPrintable(QString::number(i)));
     QVERIFY(w.logPane()->rowCount() > 10);
     QVERIFY(!w.phaseStrip()->bannerText().isEmpty());
+    // The robot said its announcements (synthesised; no sound card here, so played nowhere).
+    QVERIFY(w.voice().samplesSynthesized() > 0);
+  }
+
+  void muteAndLanguageReachTheVoice() {
+    QSettings settings(settingsFile("voice"), QSettings::IniFormat);
+    ConsoleOptions o = fastOptions("natural-giver");
+    o.lang = "de";
+    {
+      MainWindow w(o, settings);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QCOMPARE(w.voice().settings().language, QString("de"));
+      QVERIFY(!w.voice().settings().muted);
+      QTest::keyClick(&w, Qt::Key_M, Qt::ControlModifier);
+      QVERIFY(w.muteAction()->isChecked());
+      QVERIFY(w.voice().settings().muted);
+      w.close();  // saves
+    }
+    // Muted and German are remembered; --mute alone mutes too.
+    o.lang.clear();
+    MainWindow w(o, settings);
+    QCOMPARE(w.voice().settings().language, QString("de"));
+    QVERIFY(w.voice().settings().muted);
+    QVERIFY(w.muteAction()->isChecked());
   }
 
   void parametersShowTheSnapshot() {
