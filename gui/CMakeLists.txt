@@ -36,3 +36,4 @@ target_link_libraries(handover_console_app PUBLIC handover_console_widgets hando
 
 add_executable(handover-console app/main.cpp)
 target_link_libraries(handover-console PRIVATE handover_console_app)
+target_link_libraries(handover-console PRIVATE handover_translations)

@@ -11,3 +11,4 @@ endif()
 
 add_executable(handover-run handover_run_main.cpp)
 target_link_libraries(handover-run PRIVATE handover_episode handover_voice)
+target_link_libraries(handover-run PRIVATE handover_translations)

@@ -6,6 +6,7 @@ add_library(handover_task STATIC
   engine_settings.h
   phase.h
   phase_geometry.h
+  phase_names.cpp phase_names.h
   phases.h
   phases_common.cpp phases_common.h
   phases_from_human.cpp

@@ -1,5 +1,6 @@
 #include "gui/widgets/parameters_pane.h"
 
+#include <QCoreApplication>
 #include <QFontMetrics>
 #include <QHeaderView>
 #include <QTreeWidget>
@@ -154,7 +155,9 @@ void ParametersPane::setValue(const QString& key, const QString& text, Tone tone
 void ParametersPane::setParameters(const ParameterSnapshot& p) {
   constexpr double kDeg = 180.0 / std::numbers::pi;
   setValue(QStringLiteral("task"), orUnknown(p.task));
-  setValue(QStringLiteral("phase"), orUnknown(p.phase));
+  setValue(QStringLiteral("phase"), p.phase.empty()
+                                        ? orUnknown(p.phase)
+                                        : QCoreApplication::translate("Phase", p.phase.c_str()));
   setValue(QStringLiteral("stamp"), fixed(p.stamp_s, 3));
 
   setValue(QStringLiteral("vision_status"), orUnknown(p.vision_status));
