@@ -96,15 +96,15 @@ int main(int argc, char** argv) {
   speech.language = parser.value(lang);
   if (speech.language != QLatin1String(voice::espeakVoiceFor(speech.language)))
     return badInput("--lang: '" + speech.language + "' is none of en, de, ru");
-  // The translations are compiled in as :/i18n/handover_<lang>.qm once they exist; until then
-  // (or for English) the announcements are said in English, with the English voice.
+  // The translations are compiled in as :/i18n/handover_<lang>.qm (translations/); a build
+  // without one records in English, with the English voice.
   const bool recording = parser.isSet(record);
   QTranslator translator;
   if (recording && speech.language != QLatin1String("en")) {
     if (translator.load(":/i18n/handover_" + speech.language + ".qm")) {
       QCoreApplication::installTranslator(&translator);
     } else {
-      std::fprintf(stderr, "handover-run: no %s translation yet: announcements in English\n",
+      std::fprintf(stderr, "handover-run: no %s translation built in: announcements in English\n",
                    qPrintable(speech.language));
       speech.language = QStringLiteral("en");
     }
