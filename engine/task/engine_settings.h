@@ -74,6 +74,21 @@ struct EngineSettings {
   /// During the blind approach the body tracker's hand moving this far means the hand moved:
   /// back to tracking rather than closing on air.
   double approach_hand_moved_m = 0.08;
+  /// The approach met something (force along the tool axis, 003 §IV-C's 5 N) while still this
+  /// far short of its goal: the object cannot be between the pads yet — their tips hit what
+  /// blocks the grasp (the giver's hand just below a short mug's free top band). The robot
+  /// does not close on the hand (003 §VI: subjects "didn't like that the robot pushed against
+  /// their hand"): it backs off and tries a grasp clear of it (003 §IV-A's planner wants a
+  /// collision-free path to the object). A legitimate push into the gripper (003 §IV-C) comes
+  /// only with the object between the pads, at the goal.
+  double blocked_short_of_goal_m = 0.012;
+  /// Each blocked approach raises the next grasp by this: the pads (2.5 cm deep across the
+  /// closing axis, arm_params.h) move up off the hand's edge onto the object's free top band.
+  /// Ours: the blue mug leaves 3.4 cm above the hand for the 2.5 cm pads; 1.6 cm centres them.
+  double blocked_grasp_raise_m = 0.016;
+  /// At most this much in all: higher, the pads' upper edge would leave a short object's top
+  /// (the perceived grasp point lies 3 cm below it; the 9 cm cyan cup keeps 1.5 mm).
+  double max_grasp_raise_m = 0.016;
   double grip_force_n = 20.0;  ///< Clamping force per finger.
   double open_width_m = 0.10;  ///< Fully open.
   /// Distance in front of the target the tcp keeps while tracking (000 §3C safety distance):

@@ -46,6 +46,9 @@ struct Blackboard {
   bool holding = false;          ///< The gripper holds the object.
   bool human_holds_too = false;  ///< From-human between grip and release: never pull it away.
   std::optional<double> grasp_error_m;  ///< Engine's estimate, tcp to target when closing.
+  /// How much higher than the perceived grasp point the pads go: raised after an approach that
+  /// the human's hand blocked (EngineSettings::blocked_grasp_raise_m), 0 until then.
+  double grasp_raise_m = 0.0;
   std::optional<double> grasp_closed_s;
   /// The goal whose target has been seen: once seen, losing it for good is vision_lost, not
   /// not_found.

@@ -154,6 +154,7 @@ void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   ctx.board.p_world_grasp = in.target->p_world_mean;
   trigger_ = control::CloseTrigger(ctx.settings.close);
   p_world_skeleton_start_ = in.target->p_world_skeleton_hand;
+  backing_off_ = false;
 }
 
 PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
@@ -162,6 +163,18 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   out.near_human = true;
   // Candidates far from the frozen grasp point are not the target (perception gates on it).
   out.perception.p_world_expected = ctx.board.p_world_grasp;
+  if (backing_off_) {
+    // Away from the hand along the tool axis, the fingers open: nothing closes on the hand.
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = T_world_back_;
+    out.max_speed_m_s = ctx.settings.approach_speed_m_s;
+    out.retreat = true;
+    // Back at the tracking distance (or out of time for it): track the target again.
+    if (positionError(in.arm->T_world_tcp, T_world_back_) < 0.01 ||
+        in.in_phase_s > timeout_s(ctx.settings.timeouts) - 0.5)
+      return PhaseResult::retry(track_phase_, "the hand blocked the grasp: again, higher");
+    return PhaseResult::running();
+  }
   // While the camera still sees the target (beyond its minimum range) a slow drift is followed.
   if (target.seen)
     ctx.board.p_world_grasp = target.p_world_mean;
@@ -186,8 +199,23 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   // the target for 0.5 s.
   const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
   const double palm_force = -in.f_ext_world.head<3>().dot(tool_z);
-  if (trigger_.update(in.now_s, palm_force, tcpSpeed(in), distance) != control::CloseReason::None ||
-      distance < ctx.settings.arrive_tolerance_m) {
+  const control::CloseReason reason = trigger_.update(in.now_s, palm_force, tcpSpeed(in), distance);
+  // Pushed back while still well short of the goal: the object cannot be between the pads yet,
+  // their tips met what holds it (the giver's hand at a short object's free band). Back off and
+  // grasp higher rather than close on the hand (EngineSettings::blocked_short_of_goal_m).
+  if (reason == control::CloseReason::Force && distance > ctx.settings.blocked_short_of_goal_m &&
+      ctx.board.grasp_raise_m < ctx.settings.max_grasp_raise_m) {
+    ctx.board.grasp_raise_m =
+        std::min(ctx.settings.max_grasp_raise_m,
+                 ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
+    backing_off_ = true;
+    const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
+    T_world_back_ = makePose(R, in.arm->T_world_tcp.translation() -
+                                    R.col(2) * std::max(0.0, ctx.settings.tracking_standoff_m -
+                                                                 (distance - kGraspDepthM)));
+    return PhaseResult::running();
+  }
+  if (reason != control::CloseReason::None || distance < ctx.settings.arrive_tolerance_m) {
     ctx.board.grasp_error_m = distance;
     return PhaseResult::success();
   }

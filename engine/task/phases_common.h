@@ -100,6 +100,10 @@ class ApproachPhase : public Phase {
   const char* track_phase_;
   control::CloseTrigger trigger_;
   std::optional<Eigen::Vector3d> p_world_skeleton_start_;
+  /// Blocked short of the goal: backing off to the tracking distance (where the camera sees
+  /// the target again) before tracking it once more for a raised grasp.
+  bool backing_off_ = false;
+  Eigen::Isometry3d T_world_back_ = Eigen::Isometry3d::Identity();
 };
 
 /// Closes on the object and checks that something is held (003 §IV-C: a fist is a failure).

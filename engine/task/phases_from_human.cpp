@@ -12,9 +12,11 @@
 namespace handover::task {
 namespace {
 
-/// The pads' centre goes kGraspDepthM past the near face, along the tool axis.
+/// The pads' centre goes kGraspDepthM past the near face, along the tool axis — and higher
+/// once the giver's hand blocked a grasp (Blackboard::grasp_raise_m).
 Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
-  return ctx.board.T_world_home.linear().col(2) * kGraspDepthM;
+  return ctx.board.T_world_home.linear().col(2) * kGraspDepthM +
+         Eigen::Vector3d::UnitZ() * ctx.board.grasp_raise_m;
 }
 
 /// 000 §3E: while both hold the object the robot complies (admittance), and it learns whether

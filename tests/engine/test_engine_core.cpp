@@ -4,13 +4,17 @@
 
 #include <QJsonDocument>
 #include <QtTest>
+#include <algorithm>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/task/workcell.h"
 #include "runner/csv_recorder.h"
 #include "runner/episode.h"
+#include "sim/world/contact_recorder.h"
 #include "sim/world/scene_layout.h"
+#include "sim/world/sim_world.h"
 
 using namespace handover;
 
@@ -148,6 +152,54 @@ class TestEngineCore : public QObject {
     QVERIFY2(recovered && *recovered < *jumped + 6.0, "back in zone 0 within 6 s");
     qInfo("zone 0 at %.2f s, jump seen at %.2f s, zone 0 again at %.2f s", *settled, *jumped,
           *recovered);
+  }
+
+  void suddenJumpTakesTheMugAboveTheHand_data() {
+    QTest::addColumn<bool>("retry_blocked");
+    QTest::newRow("backs off and grasps higher") << true;
+    QTest::newRow("without: closes on the hand") << false;
+  }
+
+  void suddenJumpTakesTheMugAboveTheHand() {
+    // After the jump the giver's palm top lies just below the mug's free band: the pads' tips
+    // meet the hand short of the goal. The robot must not close there (its finger would
+    // squeeze the hand and the fingers close in front of the mug): it backs off, tracks again
+    // and grasps higher, and the episode ends with the mug on the table (docs/scenarios.md).
+    QFETCH(bool, retry_blocked);
+    runner::EpisodeOptions o = truthOptions("sudden-jump");
+    if (!retry_blocked)
+      o.settings.blocked_short_of_goal_m = 1e9;  // the behaviour before: close wherever it stops
+    runner::EpisodeRun run(o);
+    run.start();
+    int blocked_retries = 0;
+    double palm_squeeze_n = 0.0;  // a robot finger on the human's palm while closing
+    while (run.step()) {
+      for (const task::EngineEvent& e : run.engine().drainEvents())
+        blocked_retries += e.text.find("the hand blocked the grasp") != std::string::npos;
+      if (std::string(run.engine().phaseName()) != "close")
+        continue;
+      for (const sim::Contact& c : run.world().contacts().current()) {
+        const bool finger =
+            c.a->name.rfind("finger_", 0) == 0 || c.b->name.rfind("finger_", 0) == 0;
+        const bool palm = c.a->name == "human_palm" || c.b->name == "human_palm";
+        if (finger && palm)
+          palm_squeeze_n = std::max(palm_squeeze_n, c.normal_force_n);
+      }
+    }
+    const runner::EpisodeResult r = run.finish();
+    qInfo().noquote() << json(r);
+    qInfo("blocked retries %d, largest finger force on the palm while closing %.2f N",
+          blocked_retries, palm_squeeze_n);
+    if (!retry_blocked) {
+      // The control: the same episode without the retry fails as docs/engine.md described.
+      QVERIFY2(!r.engine.success, json(r).constData());
+      QVERIFY(palm_squeeze_n > 1.0);
+      return;
+    }
+    QVERIFY2(r.engine.success, json(r).constData());
+    QCOMPARE(QString::fromStdString(r.object_with), QString("place"));
+    QVERIFY2(blocked_retries >= 1, "the first close short of the goal was turned into a retry");
+    QVERIFY2(palm_squeeze_n < 1.0, "no finger pressed on the hand while the gripper closed");
   }
 
   void toHumanEndsInTheHand() {

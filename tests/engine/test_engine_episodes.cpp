@@ -63,16 +63,13 @@ void TestEngineEpisodes::catalogue() {
   QFETCH(int, mode);
   const runner::EpisodeResult r = run(scenario, runner::PerceptionMode(mode));
   qInfo().noquote() << describe(r);
-  if (scenario == "sudden-jump" && mode == int(runner::PerceptionMode::Truth))
-    QEXPECT_FAIL("sudden-jump",
-                 "Known shortfall (docs/engine.md): after the jump the hand holds the mug across "
-                 "the body, the pads meet the fingers and the grasp closes on nothing",
-                 Abort);
   QVERIFY2(r.matchesExpected(), describe(r).constData());
   QVERIFY2(r.max_human_contact_force_n < kHumanForceLimitN, describe(r).constData());
   if (r.engine.success) {
     QVERIFY(r.final_error_m.has_value());
-    // Truth: ~6–12 mm (the model's error over the blind last 0.3 m). Vision adds the wrist
+    // Truth: ~5–12 mm (the model's error over the blind last 0.3 m), up to ~19 mm where a
+    // blocked approach raised the grasp 16 mm above the perceived point (sudden-jump,
+    // cold-light: the short cups' free band above the hand). Vision adds the wrist
     // model's grasp-point error (natural-giver: 25 mm). Both above 004's 5 mm: docs/engine.md.
     const double bound = mode == int(runner::PerceptionMode::Vision) ? 0.035 : 0.02;
     QVERIFY2(*r.final_error_m < bound, describe(r).constData());
