@@ -135,6 +135,14 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
       loadFreeHand(frame);
       break;
     case Goal::SurfaceObject:
+      // The person's arm beside the table (the receiver waits with it held forward, 0.42 m
+      // from the table view's camera in natural-receiver) is not the body either: as with no
+      // goal, the wrist model's arm shape only (3.5 ms beside SIFT's 5–80 ms).
+      if (has_depth) {
+        const vision::WristDetection& w = wrist_.detect(frame);
+        wrist_last_ = &w;
+        excludeWristArm(w, frame, /*with_masks=*/false);
+      }
       surfaceObject(request, frame);
       break;
   }
@@ -148,9 +156,12 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
       track_arm_stamp_s_ = frame.stamp_s;
     }
   }
+  // Without a target in a hand (nothing requested, or an object on the table) no detector's
+  // masks exclude the person's arms: they are told from the body by their thinness. Measured
+  // in natural-receiver: from the table view the receiver's forearm, held forward beside the
+  // table, lies 0.42 m from the camera, the torso 0.50 m.
   if (has_depth)
-    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected,
-              /*drop_thin=*/request.goal == Goal::None);
+    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected, /*drop_thin=*/!in_hand);
   return out_;
 }
 
@@ -379,8 +390,20 @@ void VisionPerception::carriedObject(const CameraFrame& frame) {
   // SF_hand: the fingers of both detectors' hands (the skin mask only where colour worked).
   if (w_arm)
     addHandPixels(w.hand_mask);
-  if (s_ok)
-    addHandPixels(s->hand_mask);
+  if (s_ok) {
+    // Colour cannot tell a skin-coloured object (gloved-giver's wooden block) or one that
+    // warm light turns skin-coloured (warm-light's yellow sponge) from skin; depth can: what
+    // the wrist model found on the object's fitted face is the object, since fingers across
+    // it stand a finger's thickness (1.6 cm) in front of that face and are hand to it too.
+    // Measured in gloved-giver at 0.45 m: the skin mask on the block covered 0.58 of the
+    // closing area, the true hand 0.07.
+    if (w_ok && w.object_mask.size() == s->hand_mask.size()) {
+      cv::subtract(s->hand_mask, w.object_mask, skin_hand_);
+      addHandPixels(skin_hand_);
+    } else {
+      addHandPixels(s->hand_mask);
+    }
+  }
   const Eigen::Vector3d p_camera_grip(grasp->p_camera_centre.x(), grasp->p_camera_centre.y(),
                                       grasp->p_camera_nearest.z());
   if (grasp->p_camera_centre.z() > 0.0)

@@ -10,8 +10,10 @@
 //  - SurfaceObject (to-human pick): the SIFT detector on the object database, for
 //    request.object_id only; since a single view is right only about half the time
 //    (docs/vision.md), a hit is reported once a few consecutive hits agree in the world;
+//    the person's arms (the receiver's beside the table) are kept out of the body check as
+//    thin parts (BodyProximityParams::min_body_extent_m);
 //  - None: no target; the wrist model's arm shape is kept out of the body check, and so are
-//    thin parts (arms, hands: BodyProximityParams::min_body_extent_m).
+//    thin parts (arms, hands).
 // Candidates far from request.p_world_expected (else from this perception's own recent track
 // of the target) are refused: the torso seen as an arm is not the target (expected_gate_m).
 // Whatever the goal, SF_body's nearest body point (000 §3D) comes from the depth map with the
@@ -194,6 +196,7 @@ class VisionPerception : public Perception {
   cv::Mat grow_kernel_;
   cv::Mat hsv_;
   cv::Mat1b skin_pixels_;
+  cv::Mat1b skin_hand_;  // skin's hand mask off the wrist model's object face (SF_hand)
   std::vector<float> depths_;
   std::vector<ExcludedCylinder> cylinders_;
   struct ArmAxis3d {

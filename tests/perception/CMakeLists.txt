@@ -13,3 +13,6 @@ target_link_libraries(replay_vision_episode PRIVATE handover_episode handover_pe
 # track, the arm kept out of SF_body.
 handover_add_test(test_perception_expected SOURCES test_perception_expected.cpp
   LIBS perception_fixture LABELS quick)
+# The causes of the vision episodes that ended wrong (docs/engine.md), against the truth.
+handover_add_test(test_perception_causes SOURCES test_perception_causes.cpp
+  LIBS perception_fixture LABELS quick)

@@ -56,6 +56,7 @@ class ComparingPerception : public perception::Perception {
                                       const CameraFrame& frame) override {
     const perception::Percept& p = inner_.perceive(r, frame);
     ++index_;
+    labels_.release();
     const Eigen::Vector3d p_object = world_.taskObject().T_world_object().translation();
     const Eigen::Vector3d p_palm = world_.human().T_world_palm().translation();
     const Eigen::Vector3d p_cam = frame.T_world_camera.translation();
@@ -72,6 +73,10 @@ class ComparingPerception : public perception::Perception {
     }
     std::printf("%7.3f %-8s cam %.3f %.3f %.3f", frame.stamp_s, goalName(r.goal), p_cam.x(),
                 p_cam.y(), p_cam.z());
+    if (std::getenv("REPLAY_POSE") != nullptr) {  // the camera's orientation (w x y z)
+      const Eigen::Quaterniond q(frame.T_world_camera.linear());
+      std::printf(" q %.5f %.5f %.5f %.5f", q.w(), q.x(), q.y(), q.z());
+    }
     if (r.p_world_expected)
       std::printf(" exp %.3f %.3f %.3f", r.p_world_expected->x(), r.p_world_expected->y(),
                   r.p_world_expected->z());
@@ -95,10 +100,23 @@ class ComparingPerception : public perception::Perception {
                   std::string(vision::statusName(w->packet.status)).c_str(), pw.x(), pw.y(),
                   pw.z());
     }
+    // SF_hand's cue against the truth: the fraction of its closing area the true hand covers.
+    const perception::FingersInGraspArea& fg = inner_.fingersCheck();
+    if (fg.known) {
+      if (labels_.empty())
+        world_.renderLabels(frame.intrinsics, frame.T_world_camera, labels_);
+      int true_hand = 0;
+      for (int v = fg.area_px.y; v < fg.area_px.y + fg.area_px.height; ++v)
+        for (int u = fg.area_px.x; u < fg.area_px.x + fg.area_px.width; ++u)
+          true_hand +=
+              labels_.at<unsigned char>(v, u) == static_cast<unsigned char>(sim::SceneLabel::Hand);
+      std::printf(" | fingers %d cover %.2f (true hand %.2f)", fg.fingers, fg.cover_fraction,
+                  static_cast<double>(true_hand) / std::max(1, fg.area_px.area()));
+      bad = bad || fg.fingers;
+    }
     int body_label = -1;
     const bool check = p.p_world_nearest_body.has_value() && (bad || index_ % 3 == 0);
-    labels_.release();
-    if (check || bad)
+    if ((check || bad) && labels_.empty())
       world_.renderLabels(frame.intrinsics, frame.T_world_camera, labels_);
     if (p.p_world_nearest_body) {
       const Eigen::Vector3d pb = *p.p_world_nearest_body;
@@ -137,6 +155,8 @@ class ComparingPerception : public perception::Perception {
         const Eigen::Vector2d uv = frame.intrinsics.project(pc);
         cv::circle(img, cv::Point(int(uv.x()), int(uv.y())), 7, c, 2);
       };
+      if (fg.known)
+        cv::rectangle(img, fg.area_px, cv::Scalar(0, 255, 0), 1);
       if (vision::hasTarget(p.packet.status))
         mark(p_target, cv::Scalar(0, 0, 255));
       if (p.p_world_nearest_body)
