@@ -4,19 +4,59 @@
 
 #include <QJsonDocument>
 #include <QtTest>
+#include <cmath>
+#include <string>
 
 #include "runner/episode.h"
+#include "sim/link/truth_perception.h"
 #include "sim/scenario/scenario.h"
+#include "sim/world/sim_world.h"
 
 using namespace handover;
 
 namespace {
 
-runner::EpisodeResult run(const QString& scenario, runner::PerceptionMode mode) {
+/// Where the true tcp is against the true grasp point, in the tool frame (x across the pads,
+/// y the closing axis, z the approach), when the gripper begins to close (what
+/// EpisodeResult::final_error_m measures) and once the close has settled (the fingers have
+/// met the object and the two-finger gripper has centred it between them).
+struct GraspTruth {
+  Eigen::Vector3d at_close = Eigen::Vector3d::Zero(), after_close = Eigen::Vector3d::Zero();
+  bool closed = false;   ///< at_close is set: the gripper began to close.
+  bool settled = false;  ///< after_close is set: that close ended (held, or a fist retried).
+};
+
+Eigen::Vector3d graspErrorInTool(const sim::SimWorld& world) {
+  const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
+  const Eigen::Vector3d approach = T_tcp.linear().col(2);
+  // As runner/episode.cpp: the pads' centre 2 cm past the near face, in the pads' band.
+  const Eigen::Vector3d grasp =
+      sim::trueGraspCentre(world.taskObject(), approach) + approach * 0.02;
+  return T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
+}
+
+runner::EpisodeResult run(const QString& scenario, runner::PerceptionMode mode, GraspTruth& grasp) {
   runner::EpisodeOptions o;
   o.scenario = scenario.toStdString();
   o.perception = mode;
-  return runner::runEpisode(o);
+  runner::EpisodeRun episode(o);
+  episode.start();
+  std::string last;
+  while (episode.step()) {
+    const std::string phase = episode.engine().phaseName();
+    // At every close (a retry closes again): the last pair is the grasp that held.
+    if (phase == "close" && last != "close") {
+      grasp.at_close = graspErrorInTool(episode.world());
+      grasp.closed = true;
+      grasp.settled = false;
+    }
+    if (last == "close" && phase != "close") {
+      grasp.after_close = graspErrorInTool(episode.world());
+      grasp.settled = true;
+    }
+    last = phase;
+  }
+  return episode.finish();
 }
 
 QByteArray describe(const runner::EpisodeResult& r) {
@@ -61,8 +101,15 @@ void TestEngineEpisodes::catalogue_data() {
 void TestEngineEpisodes::catalogue() {
   QFETCH(QString, scenario);
   QFETCH(int, mode);
-  const runner::EpisodeResult r = run(scenario, runner::PerceptionMode(mode));
+  GraspTruth grasp;
+  const runner::EpisodeResult r = run(scenario, runner::PerceptionMode(mode), grasp);
   qInfo().noquote() << describe(r);
+  if (grasp.closed && grasp.settled)
+    qInfo(
+        "grasp error in the tool frame (x across, y closing, z approach), mm: at the close "
+        "%.1f %.1f %.1f, after it %.1f %.1f %.1f",
+        1e3 * grasp.at_close.x(), 1e3 * grasp.at_close.y(), 1e3 * grasp.at_close.z(),
+        1e3 * grasp.after_close.x(), 1e3 * grasp.after_close.y(), 1e3 * grasp.after_close.z());
   QVERIFY2(r.matchesExpected(), describe(r).constData());
   QVERIFY2(r.max_human_contact_force_n < kHumanForceLimitN, describe(r).constData());
   if (r.engine.success) {
@@ -76,6 +123,15 @@ void TestEngineEpisodes::catalogue() {
     QVERIFY2(!r.object_dropped, describe(r).constData());
     QCOMPARE(QString::fromStdString(r.object_with),
              QString(r.task == "to-human" ? "human" : "place"));
+  }
+  if (mode == int(runner::PerceptionMode::Truth) && grasp.closed && grasp.settled &&
+      std::abs(grasp.at_close.y()) > 0.003) {
+    // The two geared fingers close symmetrically about the tcp: the closing-axis part of the
+    // model's error (4–13 mm at the close) is pushed out of the grasp, down to what the hand's
+    // hold or the table's friction lets stay (0.3–4.5 mm measured). The other two axes stay.
+    QVERIFY2(std::abs(grasp.after_close.y()) < std::abs(grasp.at_close.y()) - 0.0005,
+             describe(r).constData());
+    QVERIFY2(std::abs(grasp.after_close.y()) < 0.005, describe(r).constData());
   }
   if (r.engine.failure == "timeout") {
     // never-releases: the object is not pulled out of the hand; never-grasps: not dropped.
