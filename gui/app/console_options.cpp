@@ -94,6 +94,7 @@ ParsedOptions parseConsoleOptions(const QStringList& arguments) {
   }
   if (parser.isSet(perception)) {
     const QString m = parser.value(perception);
+    o.perception_given = true;
     if (m == "vision")
       o.config.perception = runner::PerceptionMode::Vision;
     else if (m == "truth")
@@ -108,6 +109,7 @@ ParsedOptions parseConsoleOptions(const QStringList& arguments) {
       return fail(
           QStringLiteral("--speed: '%1' is not a number from 0 to 1000").arg(parser.value(speed)));
     o.config.speed = x;
+    o.speed_given = true;
   }
   o.autostart = parser.isSet(autostart);
   o.lang = parser.value(lang);

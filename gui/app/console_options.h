@@ -14,10 +14,12 @@ struct ConsoleOptions {
   SessionConfig config;
   bool scenario_given = false;  ///< --scenario given (else the saved or default one).
   bool task_given = false;      ///< --task / --object / --place given.
-  bool autostart = false;       ///< Start the chosen task at once.
-  QString lang;                 ///< UI and speech language ("de", "ru"; empty: saved or system).
-  bool mute = false;            ///< No speech.
-  QString screenshot;           ///< Write the window to this PNG when it quits.
+  bool perception_given = false;
+  bool speed_given = false;
+  bool autostart = false;  ///< Start the chosen task at once.
+  QString lang;            ///< UI and speech language ("de", "ru"; empty: saved or system).
+  bool mute = false;       ///< No speech.
+  QString screenshot;      ///< Write the window to this PNG when it quits.
   std::optional<double> quit_after_s;  ///< Quit this many wall seconds after the start.
   /// Quit when the autostarted episode ends (with its outcome as exit code 0/1).
   bool quit_when_done = false;

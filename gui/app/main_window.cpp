@@ -256,10 +256,9 @@ void MainWindow::restoreLayout() {
     config.scenario = options_.config.scenario;
   if (options_.config.seed)
     config.seed = options_.config.seed;
-  if (options_.config.perception != SessionConfig{}.perception ||
-      !settings_.contains("session/perception"))
+  if (options_.perception_given || !settings_.contains("session/perception"))
     config.perception = options_.config.perception;
-  if (options_.config.speed != SessionConfig{}.speed || !settings_.contains("session/speed"))
+  if (options_.speed_given || !settings_.contains("session/speed"))
     config.speed = options_.config.speed;
   connection_->setConfig(config);
 

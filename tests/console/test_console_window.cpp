@@ -43,7 +43,9 @@ ConsoleOptions fastOptions(const QString& scenario) {
   o.config.scenario = scenario;
   o.scenario_given = true;
   o.config.perception = runner::PerceptionMode::Truth;
+  o.perception_given = true;
   o.config.speed = 0.0;
+  o.speed_given = true;
   o.config.overview_hz = 2.0;
   return o;
 }
