@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QGridLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
@@ -195,6 +196,28 @@ void MainWindow::buildActions() {
   task_menu->addAction(task_panel_->startAction());
   task_menu->addAction(task_panel_->pauseAction());
   task_menu->addAction(task_panel_->abortAction());
+  task_menu->addSeparator();
+  // The task panel's choices from the keyboard too (its own texts, already translated); window
+  // actions, so they work while the panel's dock is behind another tab.
+  const auto panelText = [](const char* text) {
+    return QCoreApplication::translate("handover::console::TaskPanel", text);
+  };
+  QAction* to_human = task_menu->addAction(panelText("To the human (bring an object)"));
+  to_human->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+  connect(to_human, &QAction::triggered, this, [this] { task_panel_->setTask("to-human"); });
+  QAction* from_human = task_menu->addAction(panelText("From the human (take it, put it down)"));
+  from_human->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
+  connect(from_human, &QAction::triggered, this, [this] { task_panel_->setTask("from-human"); });
+  QAction* find = task_menu->addAction(panelText("Search by ID or name"));
+  find->setShortcut(QKeySequence::Find);
+  connect(find, &QAction::triggered, this, [this] {
+    if (auto* d = findChild<QDockWidget*>("TaskDock")) {
+      d->show();
+      d->raise();
+    }
+    task_panel_->filterField()->setFocus(Qt::ShortcutFocusReason);
+    task_panel_->filterField()->selectAll();
+  });
   task_menu->addSeparator();
   task_menu->addAction(estop_action_);
   task_menu->addSeparator();

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QLineEdit>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
@@ -233,6 +234,15 @@ class TestConsoleWindow : public QObject {
     MainWindow w(fastOptions("natural-giver"), settings);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // The task's choice from the keyboard: Ctrl+1 to the human, Ctrl+2 from the human,
+    // Ctrl+F to the object search.
+    QTest::keyClick(&w, Qt::Key_1, Qt::ControlModifier);
+    QCOMPARE(w.taskPanel()->choice().task, QString("to-human"));
+    QTest::keyClick(&w, Qt::Key_2, Qt::ControlModifier);
+    QCOMPARE(w.taskPanel()->choice().task, QString("from-human"));
+    QTest::keyClick(&w, Qt::Key_F, Qt::ControlModifier);
+    QVERIFY(w.taskPanel()->filterField()->hasFocus());
+    w.setFocus();
     QTest::keyClick(&w, Qt::Key_F5);  // start
     QVERIFY(waitFor([&] { return w.sessionState() == SessionState::Running; }, 20000));
     QTest::keyClick(&w, Qt::Key_F6);  // pause
