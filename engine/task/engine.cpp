@@ -117,17 +117,19 @@ void Engine::cancel() {
 void Engine::emergencyStop(double now_s) {
   if (outcome_.finished || phases_.empty())
     return;
-  guard_.stop();
-  if (phase_index_ < phases_.size()) {
-    PhaseContext ctx{settings_, model_, task_, board_, force_};
-    phases_[phase_index_]->onHalted(ctx);
-    outcome_.phase_durations_s.emplace_back(phases_[phase_index_]->name(),
-                                            now_s - phase_started_s_);
-  }
+  haltPhase(now_s);
   post(EngineEvent::Kind::SafetyTrip, now_s,
        "emergency_stop: the operator pressed the emergency stop", EngineEvent::Priority::Urgent);
   announce(now_s, announce::kEmergencyStop, EngineEvent::Priority::Urgent);
   endEpisode(now_s, "emergency_stop", "the operator pressed the emergency stop");
+}
+
+void Engine::haltPhase(double now_s) {
+  if (phase_index_ >= phases_.size())
+    return;
+  PhaseContext ctx{settings_, model_, task_, board_, force_};
+  phases_[phase_index_]->onHalted(ctx);
+  outcome_.phase_durations_s.emplace_back(phases_[phase_index_]->name(), now_s - phase_started_s_);
 }
 
 void Engine::enterPhase(std::size_t index, double now_s, const PhaseInputs& in) {
@@ -157,12 +159,7 @@ void Engine::endEpisode(double now_s, std::string failure, std::string detail) {
 }
 
 void Engine::startSafeEnd(double now_s, std::string failure, std::string detail) {
-  if (phase_index_ < phases_.size()) {
-    PhaseContext ctx{settings_, model_, task_, board_, force_};
-    phases_[phase_index_]->onHalted(ctx);
-    outcome_.phase_durations_s.emplace_back(phases_[phase_index_]->name(),
-                                            now_s - phase_started_s_);
-  }
+  haltPhase(now_s);
   post(EngineEvent::Kind::Error, now_s, failure + ": " + detail);
   pending_failure_ = std::move(failure);
   pending_detail_ = std::move(detail);
@@ -339,8 +336,7 @@ void Engine::update(double now_s) {
       --back;
     if (result.failure == phases_[back]->name() && retries_ < settings_.max_retries) {
       ++retries_;
-      phase.onHalted(ctx);
-      outcome_.phase_durations_s.emplace_back(phase.name(), now_s - phase_started_s_);
+      haltPhase(now_s);
       post(EngineEvent::Kind::Status, now_s, "retry from " + result.failure + ": " + result.detail);
       announce(now_s, announce::kTryAgain);
       enterPhase(back, now_s, in);
@@ -354,8 +350,7 @@ void Engine::update(double now_s) {
     startSafeEnd(now_s, result.failure, result.detail);  // halts the phase
     return;
   }
-  phase.onHalted(ctx);
-  outcome_.phase_durations_s.emplace_back(phase.name(), now_s - phase_started_s_);
+  haltPhase(now_s);
   if (phase_index_ + 1 < phases_.size()) {
     enterPhase(phase_index_ + 1, now_s, in);
     return;

@@ -101,6 +101,8 @@ class Engine {
   /// What every phase reads this cycle (the per-cycle fields are filled by update()).
   PhaseInputs inputsAt(double now_s) const;
   void enterPhase(std::size_t index, double now_s, const PhaseInputs& in);
+  /// Ends the current phase (onHalted) and records how long it ran.
+  void haltPhase(double now_s);
   void endEpisode(double now_s, std::string failure, std::string detail);
   void startSafeEnd(double now_s, std::string failure, std::string detail);
   void readFrames(double now_s);

@@ -367,9 +367,7 @@ void MainWindow::startTask() {
     return;
   }
   if (!choice_error_.isEmpty()) {
-    const QString text = tr("Cannot start: %1").arg(choice_error_);
-    showMessage(text, true);
-    emit startRejected(text);
+    onStartFailed(choice_error_);
     return;
   }
   SessionConfig config = connection_->config();
