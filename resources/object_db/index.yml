@@ -10,7 +10,7 @@ objects:
       image: "images/1-juice-box-top.png"
       width_m: 4.0000000000000001e-02
       height_m: 6.5000000000000002e-02
-      features: 279
+      features: 341
    -
       id: 1
       name: juice-box
@@ -18,7 +18,7 @@ objects:
       image: "images/1-juice-box-end.png"
       width_m: 4.0000000000000001e-02
       height_m: 1.3000000000000000e-01
-      features: 334
+      features: 770
    -
       id: 1
       name: juice-box
@@ -26,7 +26,7 @@ objects:
       image: "images/1-juice-box-side.png"
       width_m: 6.5000000000000002e-02
       height_m: 1.3000000000000000e-01
-      features: 419
+      features: 781
    -
       id: 4
       name: book
@@ -34,7 +34,7 @@ objects:
       image: "images/4-book-top.png"
       width_m: 2.9999999999999999e-02
       height_m: 1.4999999999999999e-01
-      features: 175
+      features: 606
    -
       id: 4
       name: book
@@ -42,7 +42,7 @@ objects:
       image: "images/4-book-end.png"
       width_m: 2.9999999999999999e-02
       height_m: 2.0999999999999999e-01
-      features: 134
+      features: 876
    -
       id: 4
       name: book
@@ -50,7 +50,7 @@ objects:
       image: "images/4-book-side.png"
       width_m: 1.4999999999999999e-01
       height_m: 2.0999999999999999e-01
-      features: 860
+      features: 886
    -
       id: 5
       name: cereal-box
@@ -58,7 +58,7 @@ objects:
       image: "images/5-cereal-box-top.png"
       width_m: 1.2000000000000000e-01
       height_m: 1.9000000000000000e-01
-      features: 838
+      features: 1103
    -
       id: 5
       name: cereal-box
@@ -66,7 +66,7 @@ objects:
       image: "images/5-cereal-box-end.png"
       width_m: 1.2000000000000000e-01
       height_m: 2.7000000000000002e-01
-      features: 574
+      features: 1871
    -
       id: 5
       name: cereal-box
@@ -74,7 +74,7 @@ objects:
       image: "images/5-cereal-box-side.png"
       width_m: 1.9000000000000000e-01
       height_m: 2.7000000000000002e-01
-      features: 431
+      features: 1596
    -
       id: 15
       name: shoe-box
@@ -82,7 +82,7 @@ objects:
       image: "images/15-shoe-box-top.png"
       width_m: 1.7999999999999999e-01
       height_m: 2.9999999999999999e-01
-      features: 900
+      features: 2186
    -
       id: 15
       name: shoe-box
@@ -90,7 +90,7 @@ objects:
       image: "images/15-shoe-box-end.png"
       width_m: 1.7999999999999999e-01
       height_m: 1.1000000000000000e-01
-      features: 680
+      features: 1228
    -
       id: 15
       name: shoe-box
@@ -98,7 +98,7 @@ objects:
       image: "images/15-shoe-box-side.png"
       width_m: 2.9999999999999999e-01
       height_m: 1.1000000000000000e-01
-      features: 407
+      features: 1708
    -
       id: 16
       name: cracker-box
@@ -106,7 +106,7 @@ objects:
       image: "images/16-cracker-box-top.png"
       width_m: 5.9999999999999998e-02
       height_m: 1.6000000000000000e-01
-      features: 588
+      features: 984
    -
       id: 16
       name: cracker-box
@@ -114,7 +114,7 @@ objects:
       image: "images/16-cracker-box-end.png"
       width_m: 5.9999999999999998e-02
       height_m: 2.0999999999999999e-01
-      features: 506
+      features: 1167
    -
       id: 16
       name: cracker-box
@@ -122,7 +122,7 @@ objects:
       image: "images/16-cracker-box-side.png"
       width_m: 1.6000000000000000e-01
       height_m: 2.0999999999999999e-01
-      features: 882
+      features: 1110
    -
       id: 17
       name: spice-jar
@@ -130,7 +130,7 @@ objects:
       image: "images/17-spice-jar-label.png"
       width_m: 1.5707963267948966e-01
       height_m: 1.0000000000000001e-01
-      features: 1548
+      features: 1715
    -
       id: 18
       name: tea-tin
@@ -138,4 +138,4 @@ objects:
       image: "images/18-tea-tin-label.png"
       width_m: 2.3561944901923448e-01
       height_m: 1.2000000000000000e-01
-      features: 1332
+      features: 2056

@@ -1,5 +1,6 @@
 # Headless RGB-D rendering of the simulated cameras, sensor noise models, textures (depth PNGs are engine/robot/depth_io.h).
 target_sources(handover_sim PRIVATE
+  box_net.h
   egl_context.cpp egl_context.h
   gl_program.cpp gl_program.h
   kinect_model.cpp kinect_model.h

@@ -25,10 +25,17 @@ enum class SceneLabel : unsigned char {
 };
 constexpr int kSceneLabelCount = 9;
 
+/// How a box's faces take its texture (spheres and cylinders have one way each: unit_meshes.h).
+enum class TextureLayout {
+  Stretched,  ///< Every face shows the whole texture (the face plate, test quads).
+  BoxNet,     ///< A printed carton: each pair of opposite faces wears its own cell (box_net.h).
+};
+
 struct Material {
   Eigen::Vector3f albedo_rgb{0.7f, 0.7f, 0.7f};  ///< Linear 0..1; multiplied with the texture.
   int texture = -1;                              ///< Renderer::addTexture id, -1 for none.
   float specular = 0.1f;
+  TextureLayout layout = TextureLayout::Stretched;
 };
 
 struct DrawItem {

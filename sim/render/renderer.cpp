@@ -25,17 +25,19 @@ namespace {
 constexpr std::array<int, 4> kLodSegments = {8, 12, 16, 24};
 constexpr int kLodCount = static_cast<int>(kLodSegments.size());
 constexpr double kMaxSilhouetteErrorPx = 0.75;
-constexpr int kMeshCount = 1 + 2 * kLodCount;     // Box, spheres by LOD, cylinders by LOD.
+constexpr GLenum kTextureMaxAnisotropy = 0x84FE;  // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
+// Box (stretched texture), box (box net), spheres by LOD, cylinders by LOD.
+constexpr int kMeshCount = 2 + 2 * kLodCount;
 constexpr int kBucketCount = 2 * kMeshCount * 2;  // (depth-visible?, mesh, textured?).
 
-int meshIndex(MeshShape shape, int lod) {
+int meshIndex(MeshShape shape, int lod, TextureLayout layout = TextureLayout::Stretched) {
   switch (shape) {
     case MeshShape::Box:
-      return 0;
+      return layout == TextureLayout::BoxNet ? 1 : 0;
     case MeshShape::Sphere:
-      return 1 + lod;
+      return 2 + lod;
     case MeshShape::Cylinder:
-      return 1 + kLodCount + lod;
+      return 2 + kLodCount + lod;
   }
   return 0;
 }
@@ -170,6 +172,8 @@ Renderer::Impl::Impl(int w, int h) : max_width(w), max_height(h) {
   programs = {detail::buildProgram(false), detail::buildProgram(true)};
   glGenBuffers(1, &instance_buffer);
   createMesh(meshIndex(MeshShape::Box, 0), detail::makeUnitMesh(MeshShape::Box, 0));
+  createMesh(meshIndex(MeshShape::Box, 0, TextureLayout::BoxNet),
+             detail::makeUnitMesh(MeshShape::Box, 0, TextureLayout::BoxNet));
   for (int l = 0; l < kLodCount; ++l) {
     const int n = kLodSegments[static_cast<std::size_t>(l)];
     createMesh(meshIndex(MeshShape::Sphere, l), detail::makeUnitMesh(MeshShape::Sphere, n));
@@ -263,6 +267,10 @@ void Renderer::Impl::uploadTextures() {
   // Nearest mip level, bilinear within it: trilinear measured ~0.2 ms dearer per frame.
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // Anisotropic filtering (GL 4.6 core, an extension llvmpipe has on 4.5): a print seen
+  // obliquely (a box's side, a label's curve) stays as sharp as a camera sees it, where the
+  // isotropic mip level would blur it by the foreshortening.
+  glTexParameterf(GL_TEXTURE_2D_ARRAY, kTextureMaxAnisotropy, 8.0f);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   uploaded_textures = n;
@@ -364,7 +372,7 @@ void Renderer::render(std::span<const DrawItem> items, const CameraIntrinsics& K
       lod = lodFor(focal_px * circle_radius / std::max(z_near, kNearM));
     }
     const int bucket = (item.visible_in_depth ? 0 : 2 * kMeshCount) +
-                       meshIndex(item.shape, lod) * 2 + (textured ? 1 : 0);
+                       meshIndex(item.shape, lod, item.material.layout) * 2 + (textured ? 1 : 0);
     s.buckets[static_cast<std::size_t>(bucket)].push_back(in);
   }
   for (int b = 0; b < kBucketCount; ++b) {  // Opaque first: glass must not hide them in depth.

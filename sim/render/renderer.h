@@ -22,7 +22,9 @@ class Renderer {
  public:
   static constexpr double kNearM = 0.05;    ///< Nearer surfaces are clipped away.
   static constexpr double kFarM = 10.0;     ///< Farther surfaces are not drawn (depth 0).
-  static constexpr int kTextureSize = 512;  ///< Textures are resampled to this square size.
+  /// Textures are resampled to this square size: a box net's cell (box_net.h) is then 512 px for
+  /// faces of up to 0.3 m, 1700 px/m, finer than the camera sees a face from 0.3 m (1750 px/m).
+  static constexpr int kTextureSize = 1024;
 
   /// Creates the EGL context and frame buffers for images up to max_width × max_height.
   /// Throws RenderError. Use from the thread that created it.

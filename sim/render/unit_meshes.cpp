@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/render/box_net.h"
+
 namespace handover::sim::detail {
 namespace {
 
@@ -13,7 +15,7 @@ void push(MeshData& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n, float
   m.vertices.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {s, t}, w});
 }
 
-MeshData makeBox() {
+MeshData makeBox(TextureLayout layout) {
   MeshData m;
   struct Face {
     Eigen::Vector3f normal, up;
@@ -25,9 +27,18 @@ MeshData makeBox() {
     const Eigen::Vector3f right = f.up.cross(f.normal);
     const auto base = static_cast<std::uint32_t>(m.vertices.size());
     const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};  // (right, up), CCW.
+    Eigen::Vector2f origin(0.0f, 0.0f);
+    float cell = 1.0f;
+    if (layout == TextureLayout::BoxNet) {
+      int axis = 0;
+      f.normal.cwiseAbs().maxCoeff(&axis);
+      origin = boxNetCellOrigin(axis);
+      cell = kBoxNetCell;
+    }
     for (const auto& c : corners) {
       const Eigen::Vector3f p = f.normal + c[0] * right + c[1] * f.up;
-      push(m, p, f.normal, 0.5f * (c[0] + 1.0f), 0.5f * (1.0f - c[1]), 1.0f);
+      push(m, p, f.normal, origin.x() + cell * 0.5f * (c[0] + 1.0f),
+           origin.y() + cell * 0.5f * (1.0f - c[1]), 1.0f);
     }
     for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u})
       m.indices.push_back(base + i);
@@ -105,17 +116,17 @@ MeshData makeCylinder(int segments) {
 
 }  // namespace
 
-MeshData makeUnitMesh(MeshShape shape, int segments) {
+MeshData makeUnitMesh(MeshShape shape, int segments, TextureLayout layout) {
   segments = std::max(segments, 4);
   switch (shape) {
     case MeshShape::Box:
-      return makeBox();
+      return makeBox(layout);
     case MeshShape::Sphere:
       return makeSphere(segments + segments % 2);  // Even: as many stacks above as below.
     case MeshShape::Cylinder:
       return makeCylinder(segments);
   }
-  return makeBox();
+  return makeBox(layout);
 }
 
 }  // namespace handover::sim::detail

@@ -25,6 +25,8 @@ struct MeshData {
 /// its centre column facing +x, caps plain. Sphere: equirectangular, centre column facing +x,
 /// top row at +z. `segments` (≥ 4) is the number of segments round the cylinder's axis and the
 /// sphere's slices (the sphere has half as many stacks); the box ignores it.
-MeshData makeUnitMesh(MeshShape shape, int segments);
+/// `layout` matters for the box only: BoxNet maps each face pair onto its cell of box_net.h.
+MeshData makeUnitMesh(MeshShape shape, int segments,
+                      TextureLayout layout = TextureLayout::Stretched);
 
 }  // namespace handover::sim::detail

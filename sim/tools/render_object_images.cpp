@@ -37,8 +37,8 @@ using namespace handover::sim;
 
 constexpr double kImagePxPerM = 2400.0;  // 0.42 mm per pixel: a 6.5 cm face is 156 px.
 constexpr double kFillFraction = 0.8;    // The face fills this much of the render's height.
-constexpr int kLabelRows = 384;     // Unwrapped label height: the texture's 512 rows, resampled
-constexpr int kLabelMarginPx = 48;  // Seam wrap repeated on each side of the unwrapped label.
+constexpr int kLabelRows = 384;          // Unwrapped label height: the texture's rows, resampled
+constexpr int kLabelMarginPx = 48;       // Seam wrap repeated on each side of the unwrapped label.
 
 struct FaceImage {
   std::string face;
@@ -82,8 +82,8 @@ cv::Mat rectify(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& corn
 
 /// One face of a box, seen square-on from outside: `normal` and `up` in the object's frame; image
 /// right = up × normal and image down = −up (the texture's own layout on every face,
-/// sim/render/unit_meshes.cpp), so the picture reads as the texture does. Every face carries the
-/// whole texture, stretched to its size: the same print at a different aspect per face pair.
+/// sim/render/unit_meshes.cpp), so the picture reads as the texture does. Each face pair wears
+/// its own print (the box net, sim/render/box_net.h).
 FaceImage boxFace(SimWorld& world, const ObjectSpec& spec, const std::string& name,
                   const Eigen::Vector3d& normal, const Eigen::Vector3d& up) {
   const Eigen::Isometry3d T = world.taskObject().T_world_object();
@@ -102,17 +102,13 @@ FaceImage boxFace(SimWorld& world, const ObjectSpec& spec, const std::string& na
   return {name, rectify(frame, corners, w, h), w, h};
 }
 
-/// A cylinder's side unwrapped: the texture as the renderer holds it (makePatternTexture
-/// resampled to Renderer::kTextureSize², sim/world/sim_world.cpp) mapped to s = 0.5 + θ/2π
+/// A cylinder's side unwrapped: the texture as the renderer holds it (objectPrint,
+/// sim/world/sim_object.h) mapped to s = 0.5 + θ/2π
 /// across and t (0 at the top) down (sim/render/unit_meshes.cpp), resized to square metric
 /// pixels (the circumference 2πr across, the height down) so that SIFT sees the print with the
 /// aspect it has on the object, with kLabelMarginPx columns of the wrap on each side.
 FaceImage cylinderLabel(const ObjectSpec& spec) {
-  const cv::Mat pattern = makePatternTexture(spec.texture_seed);
-  cv::Mat texture;
-  const int n = Renderer::kTextureSize;
-  const bool shrink = pattern.cols > n || pattern.rows > n;
-  cv::resize(pattern, texture, {n, n}, 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+  const cv::Mat texture = objectPrint(spec);
   const double r = spec.size_m.x() / 2, h = spec.size_m.z();
   const double circumference = 2 * std::numbers::pi * r;
   const int cols = static_cast<int>(std::lround(kLabelRows * circumference / h));

@@ -1,5 +1,10 @@
 #include "sim/world/sim_object.h"
 
+#include <numbers>
+
+#include "sim/render/renderer.h"
+#include "sim/render/textures.h"
+
 namespace handover::sim {
 namespace {
 
@@ -16,6 +21,14 @@ BodySpec bodySpecFor(const ObjectSpec& spec) {
 
 }  // namespace
 
+cv::Mat objectPrint(const ObjectSpec& spec) {
+  if (spec.shape == ObjectShape::Cylinder) {
+    return makeLabelPrint(spec.texture_seed, std::numbers::pi * spec.size_m.x(), spec.size_m.z(),
+                          Renderer::kTextureSize);
+  }
+  return makeCartonPrint(spec.texture_seed, spec.size_m, Renderer::kTextureSize);
+}
+
 SimObject::SimObject(btDynamicsWorld& world, const ObjectSpec& spec,
                      const Eigen::Isometry3d& T_world_object)
     : spec_(spec), body_(std::make_unique<RigidBody>(world, bodySpecFor(spec), T_world_object)) {
@@ -30,6 +43,7 @@ DrawItem SimObject::drawItem() const {
   m.albedo_rgb = texture_ >= 0 ? Eigen::Vector3f(1.0f, 1.0f, 1.0f) : spec_.colour_rgb;
   m.texture = texture_;
   m.specular = 0.15f;
+  m.layout = TextureLayout::BoxNet;  // the box's print (objectPrint); cylinders ignore it
   return body_->drawItem(m);
 }
 

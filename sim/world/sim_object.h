@@ -2,11 +2,17 @@
 // One catalogue object as a dynamic body in the world.
 
 #include <memory>
+#include <opencv2/core.hpp>
 
 #include "sim/scenario/object_catalog.h"
 #include "sim/world/rigid_body.h"
 
 namespace handover::sim {
+
+/// The texture a textured catalogue object wears: a box its carton print in the box-net layout,
+/// a cylinder its label (sim/render/textures.h), at Renderer::kTextureSize. A pure function of
+/// the spec: the world and the object-image tool (the database's source) draw the same print.
+cv::Mat objectPrint(const ObjectSpec& spec);
 
 class SimObject {
  public:

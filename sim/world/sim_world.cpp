@@ -161,7 +161,7 @@ Renderer& SimWorld::renderer() {
     face_texture_ = renderer_->addTexture(makeFaceTexture(scenario_.human.skin_rgb));
     for (const auto& object : objects_) {
       if (object->spec().textured) {
-        object->setTexture(renderer_->addTexture(makePatternTexture(object->spec().texture_seed)));
+        object->setTexture(renderer_->addTexture(objectPrint(object->spec())));
       }
     }
   }

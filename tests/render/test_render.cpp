@@ -185,6 +185,71 @@ class TestRender : public QObject {
     QVERIFY2(bl[0] > 60 && bl[1] < bl[0] / 4 && bl[2] < bl[0] / 4, "bottom-left is blue");
   }
 
+  // Box net (box_net.h): a texture whose x, y and z cells are red, green and blue shows red on
+  // the +x face, green on the −y face and blue on the top, each cell filling its face.
+  void boxNetGivesEachFacePairItsCell() {
+    cv::Mat net(64, 64, CV_8UC3, cv::Scalar(255, 255, 255));
+    net(cv::Rect(0, 0, 32, 32)).setTo(cv::Scalar(0, 0, 255));
+    net(cv::Rect(32, 0, 32, 32)).setTo(cv::Scalar(0, 255, 0));
+    net(cv::Rect(0, 32, 32, 32)).setTo(cv::Scalar(255, 0, 0));
+    const int tex = renderer_->addTexture(net);
+    DrawItem b = box({0, 0, 0}, {0.2, 0.2, 0.2});
+    b.material.texture = tex;
+    b.material.layout = TextureLayout::BoxNet;
+    b.material.albedo_rgb = {1, 1, 1};
+    b.material.specular = 0.0f;
+    const CameraIntrinsics K;
+    struct Case {
+      Eigen::Vector3d eye;  // looking at the origin from here
+      int channel;          // the BGR channel the face shows
+    };
+    const Case cases[] = {{{1.0, 0.0, 0.0}, 2}, {{0.0, -1.0, 0.0}, 1}, {{0.0, 0.0, 1.0}, 0}};
+    for (const Case& c : cases) {
+      const Eigen::Vector3d up =
+          c.eye.z() != 0.0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d z = -c.eye.normalized(), x = (-up).cross(z).normalized();
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() << x, z.cross(x), z;
+      T.translation() = c.eye;
+      render({b}, K, T);
+      for (const auto& [du, dv] : {std::pair{0, 0}, std::pair{-45, -45}, std::pair{45, 45}}) {
+        const cv::Vec3b px =
+            bgr_.at<cv::Vec3b>(static_cast<int>(K.cy) + dv, static_cast<int>(K.cx) + du);
+        for (int ch = 0; ch < 3; ++ch)
+          if (ch != c.channel)
+            QVERIFY2(px[c.channel] > 40 && px[ch] < px[c.channel] / 4,
+                     qPrintable(QString("eye %1 %2 %3: %4 %5 %6")
+                                    .arg(c.eye.x())
+                                    .arg(c.eye.y())
+                                    .arg(c.eye.z())
+                                    .arg(px[0])
+                                    .arg(px[1])
+                                    .arg(px[2])));
+      }
+    }
+  }
+
+  // The objects' prints: every face pair of a box its own, and features enough on each.
+  void cartonPrintHasAFacePerCell() {
+    const cv::Mat print = makeCartonPrint(1101, {0.065, 0.04, 0.13}, 512);
+    QCOMPARE(print.size(), cv::Size(512, 512));
+    QCOMPARE(cv::norm(print, makeCartonPrint(1101, {0.065, 0.04, 0.13}, 512), cv::NORM_INF), 0.0);
+    const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
+    for (const cv::Rect cell :
+         {cv::Rect(0, 0, 256, 256), cv::Rect(256, 0, 256, 256), cv::Rect(0, 256, 256, 256)}) {
+      std::vector<cv::KeyPoint> k;
+      sift->detect(print(cell), k);
+      QVERIFY2(k.size() > 100, qPrintable(QString::number(k.size())));
+    }
+    QVERIFY(cv::norm(print(cv::Rect(0, 0, 256, 256)), print(cv::Rect(256, 0, 256, 256))) > 1000);
+    const cv::Mat label = makeLabelPrint(1118, 0.2356, 0.12, 512);
+    std::vector<cv::KeyPoint> k;
+    sift->detect(label, k);
+    QVERIFY(k.size() > 200);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, makeCartonPrint(1, {0.1, 0.0, 0.1}, 512));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, makeLabelPrint(1, -0.1, 0.1, 512));
+  }
+
   void visibilityFlags() {
     const CameraIntrinsics K;
     const Eigen::Isometry3d T = cameraLookingAlongX();

@@ -10,6 +10,7 @@ add_library(handover_vision_surface STATIC
   surface_detection.h
   surface_object_detector.cpp surface_object_detector.h
   surface_params.h
+  upright_pose.cpp upright_pose.h
 )
 target_link_libraries(handover_vision_surface PUBLIC handover_engine opencv_flann opencv_video opencv_calib3d)
 

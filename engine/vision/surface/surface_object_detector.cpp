@@ -19,24 +19,11 @@ namespace {
 constexpr int kKnn = 4;               // neighbours searched: the nearest and its rivals
 constexpr double kSameSpotPx = 12.0;  // database keypoints closer than this are one spot
 
-/// The rendered faces of one box share a print; photos, taught views and labels do not.
-bool isBoxFace(const ObjectView& v) {
-  return v.radius_m == 0.0 && v.hasMetricSize() &&
-         (v.face == "top" || v.face == "end" || v.face == "side");
-}
-
 /// Two database keypoints are one spot of the print: the same place in one view (another scale
-/// of it), or, on two faces of a box (each wears the whole print, stretched), the same place
-/// relative to the face's size.
+/// of it). Each face pair of a box wears its own print (sim/render/box_net.h), so keypoints of
+/// different views are rivals.
 bool sameSpot(const ObjectView& a, std::size_t fa, const ObjectView& b, std::size_t fb) {
-  const cv::Point2f pa = a.keypoints_px[fa], pb = b.keypoints_px[fb];
-  if (&a == &b)
-    return cv::norm(pa - pb) <= kSameSpotPx;
-  if (!isBoxFace(a) || !isBoxFace(b))
-    return false;
-  const double dx = pa.x / a.image_size.width - pb.x / b.image_size.width;
-  const double dy = pa.y / a.image_size.height - pb.y / b.image_size.height;
-  return std::hypot(dx, dy) < 0.03;
+  return &a == &b && cv::norm(a.keypoints_px[fa] - b.keypoints_px[fb]) <= kSameSpotPx;
 }
 
 Eigen::Vector3d ray(const CameraIntrinsics& K, double u, double v) {
@@ -82,11 +69,8 @@ void SurfaceObjectDetector::setTarget(std::string_view id_or_name) {
     throw std::invalid_argument("object '" + std::string(id_or_name) +
                                 "' is not in the object database");
   target_ = entry;
+  box_size_ = boxSizeOf(*entry);
   locked_ = false;
-  first_box_face_ = -1;
-  for (std::size_t v = 0; v < entry->views.size() && first_box_face_ < 0; ++v)
-    if (isBoxFace(entry->views[v]))
-      first_box_face_ = static_cast<int>(v);
   match_db_.resize(entry->views.size());
   match_frame_.resize(entry->views.size());
   match_object_.resize(entry->views.size());
@@ -260,29 +244,28 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
     }
     if (d1 >= 0.0f && !(d0 < ratio2 * d1))
       continue;
-    // A box's faces wear one print: their matches are pooled in the first face's image
-    // (scaled by the faces' sizes), so a small face's few matches per image add up to one
-    // homography; finish() then tells the face by its metric size.
     const ObjectView& from = target_->views[v];
-    cv::Point2f p = from.keypoints_px[f];
-    std::size_t pool = v;
-    if (isBoxFace(from)) {
-      pool = static_cast<std::size_t>(first_box_face_);
-      const ObjectView& to = target_->views[pool];
-      p.x *= static_cast<float>(to.image_size.width) / static_cast<float>(from.image_size.width);
-      p.y *= static_cast<float>(to.image_size.height) / static_cast<float>(from.image_size.height);
-    }
-    match_db_[pool].push_back(p);
-    match_frame_[pool].push_back(keypoints_[static_cast<std::size_t>(i)].pt);
+    match_db_[v].push_back(from.keypoints_px[f]);
+    match_frame_[v].push_back(keypoints_[static_cast<std::size_t>(i)].pt);
     if (from.hasObjectPoints())
-      match_object_[pool].push_back(from.points_object_m[f]);
+      match_object_[v].push_back(from.points_object_m[f]);
+  }
+  int most_matches = 0;
+  for (const auto& m : match_db_)
+    most_matches = std::max(most_matches, static_cast<int>(m.size()));
+  std::string best_why = "too few RANSAC inliers", upright_why;
+  // With depth: the upright pose over all faces at once (upright_pose.h); the per-view
+  // homographies and PnP below are the fallback, and the only way without depth.
+  if (has_depth_ && params_.use_upright_pose) {
+    if (searchUpright(frame)) {
+      frames_since_verify_ = 0;
+      return true;
+    }
+    upright_why = why_;
   }
   candidates_.clear();
-  int most_matches = 0;
-  std::string best_why = "too few RANSAC inliers";
   for (std::size_t v = 0; v < match_db_.size(); ++v) {
     const int n = static_cast<int>(match_db_[v].size());
-    most_matches = std::max(most_matches, n);
     if (n < params_.min_matches)
       continue;
     const ObjectView& view = target_->views[v];
@@ -332,8 +315,92 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
     best_why = why_;
   }
   why_ = "'" + target_->name + "' not found: " + std::to_string(most_matches) +
-         " ratio-test matches (" + best_why + ")";
+         " ratio-test matches (" + (upright_why.empty() ? "" : upright_why + "; ") + best_why + ")";
   return false;
+}
+
+bool SurfaceObjectDetector::searchUpright(const RgbdFrame& frame) {
+  const CameraIntrinsics& K = frame.intrinsics;
+  upright_ws_.points.clear();
+  int match = 0;
+  for (std::size_t v = 0; v < match_db_.size(); ++v) {
+    const ObjectView& view = target_->views[v];
+    const std::optional<BoxFaceFrame> face = boxFaceFrame(view);
+    if (!view.hasObjectPoints() && !(face && box_size_))
+      continue;
+    for (std::size_t k = 0; k < match_db_[v].size(); ++k, ++match) {
+      const cv::Point2f px = match_frame_[v][k];
+      const float z = depthNear(px);
+      if (z <= 0.0f)
+        continue;
+      UprightCorrespondence c;
+      c.p_measured = R_world_camera_ * (ray(K, px.x, px.y) * z);
+      c.image_px = px;
+      c.match = match;
+      c.view = static_cast<int>(v);
+      if (view.hasObjectPoints()) {
+        const cv::Point3f& P = match_object_[v][k];
+        c.p_model = Eigen::Vector3d(P.x, P.y, P.z);
+        upright_ws_.points.push_back(c);
+        continue;
+      }
+      c.p_model = boxFacePoint(view, *face, *box_size_, match_db_[v][k], false);
+      upright_ws_.points.push_back(c);
+      if (face->normal.z() == 0.0) {  // a vertical face: its pair's other member is visible too
+        c.p_model = boxFacePoint(view, *face, *box_size_, match_db_[v][k], true);
+        c.flipped = true;
+        upright_ws_.points.push_back(c);
+      }
+    }
+  }
+  UprightPose pose;
+  if (!solveUprightPose(params_.upright, upright_ws_, pose, why_))
+    return false;
+  const Eigen::Isometry3d T_camera_object = pose.T_camera_object(R_world_camera_);
+  view_ = pose.view;
+  const ObjectView& view = target_->views[static_cast<std::size_t>(view_)];
+  result_.inliers = pose.inliers;
+  result_.tracking = false;
+  if (view.hasObjectPoints()) {
+    pose_ = CylinderPose{};
+    pose_.T_camera_object = T_camera_object;
+    pose_.inliers = pose.inliers;
+  } else {
+    const BoxFaceFrame face = *boxFaceFrame(view);
+    const double agree =
+        boxFaceDepthAgreement(view, face, *box_size_, pose.flipped, T_camera_object, K, depth_,
+                              params_.upright.depth_band_m);
+    if (agree >= 0.0 && agree < params_.upright.min_depth_agree) {
+      why_ = "upright pose: depth agrees with the posed " + view.face + " on " +
+             std::to_string(static_cast<int>(100 * agree)) + " % of it";
+      return false;
+    }
+    H_ = boxFaceHomography(view, face, *box_size_, pose.flipped, T_camera_object, K);
+    if (const std::string bad =
+            checkQuad(mapCorners(H_, view.imageCorners()), gray_.size(), params_);
+        !bad.empty()) {
+      why_ = "upright pose: " + bad;
+      return false;
+    }
+  }
+  return finish(frame);
+}
+
+float SurfaceObjectDetector::depthNear(const cv::Point2f& px) const {
+  // The keypoint's pixel, else the nearest reading around it (a hole or an edge pixel).
+  const int u0 = cvRound(px.x), v0 = cvRound(px.y);
+  float best = 0.0f;
+  for (int r = 0; r <= 1 && best <= 0.0f; ++r)
+    for (int dv = -r; dv <= r; ++dv)
+      for (int du = -r; du <= r; ++du) {
+        const int u = u0 + du, v = v0 + dv;
+        if (u < 0 || v < 0 || u >= depth_.cols || v >= depth_.rows)
+          continue;
+        const float z = depth_(v, u);
+        if (z > 0.0f && (best <= 0.0f || z < best))
+          best = z;
+      }
+  return best;
 }
 
 bool SurfaceObjectDetector::track() {
@@ -550,9 +617,7 @@ bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
     const Eigen::Vector3d r = ray(K, px.x, px.y);
     return Eigen::Vector3d(r * (d / n.dot(r)));
   };
-  // The match must have the object's size at this depth (rejects false matches). A box wears
-  // the same print on every face, stretched to it, so a homography from one face's image is
-  // just as valid onto another face: the measured size then says which face it is.
+  // The match must have the face's size at this depth (rejects false matches).
   if (view.hasMetricSize()) {
     std::array<Eigen::Vector3d, 4> P;
     for (std::size_t i = 0; i < 4; ++i)
@@ -562,19 +627,13 @@ bool SurfaceObjectDetector::finish(const RgbdFrame& frame) {
     auto misfit = [&](const ObjectView& v) {
       return std::max(std::abs(w / v.width_m - 1.0), std::abs(h / v.height_m - 1.0));
     };
-    const ObjectView* best = &view;
-    if (isBoxFace(view))
-      for (const ObjectView& other : target_->views)
-        if (isBoxFace(other) && misfit(other) < misfit(*best))
-          best = &other;
-    if (misfit(*best) > params_.max_size_error) {
+    if (misfit(view) > params_.max_size_error) {
       why_ = "'" + target_->name + "' match is " + std::to_string(w * 1000).substr(0, 5) + " x " +
              std::to_string(h * 1000).substr(0, 5) + " mm at its depth, the object's " + view.face +
              " is " + std::to_string(view.width_m * 1000).substr(0, 5) + " x " +
              std::to_string(view.height_m * 1000).substr(0, 5) + " mm";
       return false;
     }
-    result_.face = best->face;
   }
   // Occluders (a hand above the object) are nearer than the plane: not part of the object.
   const cv::Rect box = cv::boundingRect(result_.mask);

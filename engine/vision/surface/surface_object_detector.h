@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "engine/vision/surface/object_database.h"
 #include "engine/vision/surface/surface_detection.h"
 #include "engine/vision/surface/surface_params.h"
+#include "engine/vision/surface/upright_pose.h"
 
 namespace handover::vision {
 
@@ -58,6 +60,11 @@ class SurfaceObjectDetector {
   /// SIFT in `rois` (frame pixels), matched against the target's views; the plausible
   /// homographies are tried against depth (finish) best first. True when one passed.
   bool search(const RgbdFrame& frame, const std::vector<cv::Rect>& rois);
+  /// The upright pose over all of the target's faces (upright_pose.h) from this search's
+  /// matches; on success H_ or pose_ is set and finish() has filled the result.
+  bool searchUpright(const RgbdFrame& frame);
+  /// Depth at a keypoint (its pixel, else the nearest reading next to it); 0 when none.
+  float depthNear(const cv::Point2f& px) const;
   bool track();
   void seedTracks();
   bool finish(const RgbdFrame& frame);
@@ -72,7 +79,7 @@ class SurfaceObjectDetector {
   std::shared_ptr<const ObjectDatabase> database_;
   SurfaceParams params_;
   const ObjectEntry* target_ = nullptr;
-  int first_box_face_ = -1;  ///< The view a box's pooled face matches are expressed in.
+  std::optional<Eigen::Vector3d> box_size_;  ///< The target's, when it has its three faces.
   cv::Ptr<cv::SIFT> sift_;
   cv::Ptr<cv::CLAHE> clahe_;
 
@@ -103,6 +110,7 @@ class SurfaceObjectDetector {
   std::vector<std::vector<cv::Point2f>> match_db_, match_frame_;
   std::vector<std::vector<cv::Point3f>> match_object_;  ///< Label views: the matches' 3D points.
   CylinderPoseWorkspace cylinder_ws_;
+  UprightPoseWorkspace upright_ws_;
   CylinderPose pose_;  ///< The label's pose (camera ← object) when view_ is a label.
   cv::Mat inlier_mask_;
 

@@ -5,14 +5,15 @@
 #include "engine/vision/surface/candidate_regions.h"
 #include "engine/vision/surface/cylinder_pose.h"
 #include "engine/vision/surface/sift_features.h"
+#include "engine/vision/surface/upright_pose.h"
 
 namespace handover::vision {
 
 struct SurfaceParams {
   SiftParams sift;
-  double ratio_test = 0.75;  ///< Lowe's ratio (Lowe 2004 uses 0.8; 0.75 is stricter).
-  int flann_checks = 48;     ///< Leaves the kd-trees visit per query.
-  int min_matches = 6;       ///< Ratio-test survivors needed to try a homography.
+  double ratio_test = 0.9;  ///< Lowe's ratio (Lowe 2004 uses 0.8; 0.75 is stricter).
+  int flann_checks = 48;    ///< Leaves the kd-trees visit per query.
+  int min_matches = 6;      ///< Ratio-test survivors needed to try a homography.
   /// RANSAC inliers to accept a lock: few, as a small face seen from 0.8 m has few; the quad's
   /// shape and, with depth, its metric size guard against false locks.
   int min_inliers = 7;
@@ -52,6 +53,11 @@ struct SurfaceParams {
   double canny_low = 40.0, canny_high = 120.0;
   double max_edge_shift_px = 4.0;  ///< An edge is moved at most this far onto a Hough line.
   double max_edge_angle_rad = 0.07;
+
+  /// With depth: pose the object upright over all its faces first (upright_pose.h), the
+  /// per-view homography and PnP only when that fails.
+  bool use_upright_pose = true;
+  UprightPoseParams upright;
 
   /// Cylinders' labels (views with 3D points): PnP and its checks (cylinder_pose.h).
   CylinderPoseParams cylinder;

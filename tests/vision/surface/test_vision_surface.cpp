@@ -9,10 +9,12 @@
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "engine/vision/surface/object_database.h"
 #include "engine/vision/surface/resource_dir.h"
 #include "engine/vision/surface/surface_object_detector.h"
+#include "engine/vision/surface/upright_pose.h"
 #include "tests/vision/common/vision_scene.h"
 #include "tests/vision/surface/surface_views.h"
 
@@ -70,6 +72,8 @@ class TestVisionSurface : public QObject {
   void saveIsAtomicAndRoundTrips();
   void boxInSceneIsLocalised();
   void wrongObjectIsNotFound();
+  void uprightPoseFromTwoFacesAndOutliers();
+  void uprightFaceHomographyMapsTheModel();
   void texturedObjectsAsTheRobotSeesThem();
   void tracksAsTheCameraMoves();
   void teachFromViewThenFindInAnother();
@@ -212,6 +216,110 @@ void TestVisionSurface::wrongObjectIsNotFound() {
   }
 }
 
+namespace {
+
+/// A box face view like the shipped ones: 2400 px/m, its metric size from the box.
+ObjectView boxView(const std::string& face, double width_m, double height_m) {
+  ObjectView v;
+  v.face = face;
+  v.width_m = width_m;
+  v.height_m = height_m;
+  v.image_size = cv::Size(static_cast<int>(width_m * 2400), static_cast<int>(height_m * 2400));
+  return v;
+}
+
+}  // namespace
+
+void TestVisionSurface::uprightPoseFromTwoFacesAndOutliers() {
+  // A 0.19 × 0.12 × 0.27 box at yaw 0.7 rad: matches on its end (its pair's far member, so
+  // flipped) and its top, measured with 2 mm noise, among as many random outliers. The solver
+  // must find the yaw and the origin, put the end's matches on the flipped face, and ignore the
+  // outliers; with too few consistent matches it must refuse.
+  const Eigen::Vector3d size(0.19, 0.12, 0.27);
+  const ObjectView end = boxView("end", size.y(), size.z()),
+                   top = boxView("top", size.y(), size.x());
+  const BoxFaceFrame end_frame = *boxFaceFrame(end), top_frame = *boxFaceFrame(top);
+  const double yaw = 0.7;
+  const Eigen::Vector3d origin(0.1, 0.55, -0.3);
+  const Eigen::AngleAxisd Rz(yaw, Eigen::Vector3d::UnitZ());
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  UprightPoseWorkspace ws;
+  int match = 0;
+  auto add = [&](const ObjectView& v, int view, const BoxFaceFrame& f, bool flipped_truth,
+                 bool outlier) {
+    const cv::Point2f px(static_cast<float>(unit(rng) * v.image_size.width),
+                         static_cast<float>(unit(rng) * v.image_size.height));
+    Eigen::Vector3d measured = Rz * boxFacePoint(v, f, size, px, flipped_truth) + origin +
+                               Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    if (outlier)
+      measured = origin + Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5) * 0.4;
+    UprightCorrespondence c;
+    c.p_measured = measured;
+    c.image_px = cv::Point2f(static_cast<float>(match * 10), 0.0f);
+    c.match = match++;
+    c.view = view;
+    c.p_model = boxFacePoint(v, f, size, px, false);
+    ws.points.push_back(c);
+    if (f.normal.z() == 0.0) {
+      c.p_model = boxFacePoint(v, f, size, px, true);
+      c.flipped = true;
+      ws.points.push_back(c);
+    }
+  };
+  for (int i = 0; i < 8; ++i)
+    add(end, 0, end_frame, true, false);
+  for (int i = 0; i < 5; ++i)
+    add(top, 1, top_frame, false, false);
+  for (int i = 0; i < 13; ++i)
+    add(i % 2 ? end : top, i % 2 ? 0 : 1, i % 2 ? end_frame : top_frame, false, true);
+  UprightPose pose;
+  std::string why;
+  QVERIFY2(solveUprightPose(UprightPoseParams{}, ws, pose, why), why.c_str());
+  QVERIFY2(std::abs(test::angleDiff(pose.yaw_rad, yaw)) < 0.02,
+           qPrintable(QString::number(pose.yaw_rad)));
+  QVERIFY2((pose.p_origin - origin).norm() < 0.003,
+           qPrintable(QString::number((pose.p_origin - origin).norm())));
+  QVERIFY(pose.inliers >= 12 && pose.inliers <= 14);  // 13 true, perhaps one outlier by chance
+  QCOMPARE(pose.view, 0);
+  QVERIFY(pose.flipped);
+  QVERIFY(pose.rms_m < 0.006);
+
+  // Only three consistent matches: not enough.
+  UprightPoseWorkspace few;
+  few.points.assign(ws.points.begin(), ws.points.begin() + 6);  // 3 end matches, twins each
+  QVERIFY(!solveUprightPose(UprightPoseParams{}, few, pose, why));
+  QVERIFY(why.find("needs 4") != std::string::npos);
+}
+
+void TestVisionSurface::uprightFaceHomographyMapsTheModel() {
+  // The homography built from a pose maps each database pixel where the pose projects its model
+  // point (both members of the pair), and the shipped database's box sizes are the catalogue's.
+  const Eigen::Vector3d size(0.16, 0.06, 0.21);
+  const ObjectView side = boxView("side", size.x(), size.z());
+  const BoxFaceFrame frame = *boxFaceFrame(side);
+  CameraIntrinsics K;
+  Eigen::Isometry3d T_camera_object = Eigen::Isometry3d::Identity();
+  T_camera_object.linear() = (Eigen::AngleAxisd(-2.0, Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()))
+                                 .toRotationMatrix();
+  T_camera_object.translation() = Eigen::Vector3d(0.03, -0.02, 0.6);
+  for (const bool flipped : {false, true}) {
+    const cv::Matx33d H = boxFaceHomography(side, frame, size, flipped, T_camera_object, K);
+    for (const cv::Point2f px : {cv::Point2f(0, 0), cv::Point2f(100, 250), cv::Point2f(380, 500)}) {
+      const Eigen::Vector3d p = T_camera_object * boxFacePoint(side, frame, size, px, flipped);
+      const cv::Vec3d q = H * cv::Vec3d(px.x, px.y, 1.0);
+      QVERIFY2(std::abs(q[0] / q[2] - (K.fx * p.x() / p.z() + K.cx)) < 1e-4,
+               qPrintable(QString("%1 vs %2").arg(q[0] / q[2]).arg(K.fx * p.x() / p.z() + K.cx)));
+      QVERIFY(std::abs(q[1] / q[2] - (K.fy * p.y() / p.z() + K.cy)) < 1e-4);
+    }
+  }
+  const auto box = boxSizeOf(*shippedDb()->find("cracker-box"));
+  QVERIFY(box.has_value());
+  QVERIFY(((*box) - size).norm() < 1e-9);
+}
+
 void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   // The seven textured objects stand on the table, turned toward the robot's base; the eye-in-
   // hand camera approaches them as the arm would, from the robot's side, 20–60° below the
@@ -219,7 +327,8 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   // big enough to land on (cereal box, shoe box), under all four lights. Each view is a first
   // lock. 000 §3A's requirement: the right object, its centre within 1 cm and θz within 5°
   // (surface_views.h: a box's matched face centre, θz modulo π; a cylinder's origin on its axis
-  // and the yaw of its +x, modulo 2π: the cylinders are posed by PnP on their unwrapped label).
+  // and the yaw of its +x, modulo 2π). With depth the detector poses the object upright over
+  // all its faces (upright_pose.h); each box face pair wears its own print (box_net.h).
   const auto db = shippedDb();
   struct Pose {
     double az_deg, el_deg, dist_m;
@@ -229,7 +338,7 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   const char* lights[] = {"normal", "warm", "cold", "dark"};
   int views = 0, right = 0, found_wrong_place = 0;
   std::map<std::string, std::pair<int, int>> per_light;
-  std::map<int, std::pair<int, int>> per_object;
+  std::map<int, std::pair<int, int>> per_object, per_size;
   QStringList failures;
   for (int li = 0; li < 4; ++li) {
     for (const int id : {1, 4, 5, 15, 16, 17, 18}) {
@@ -260,6 +369,7 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
         scene.view(T, view);
         detector.reset();
         const SurfaceDetection& d = detector.detect(view.frame);
+        const int seen_px = cv::countNonZero(view.maskOf(sim::SceneLabel::TaskObject));
         const test::FaceTruth truth = test::faceTruth(scene, T, d.face);
         const double err = (d.p_camera_centre - truth.p_camera_centre).norm();
         const double dth = test::angleErr(d.theta_z_rad, truth.theta_z_rad, truth.theta_period_rad);
@@ -272,8 +382,12 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
         ++per_light[lights[li]].second;
         per_object[id].first += ok;
         ++per_object[id].second;
+        const int bin = seen_px < 1500 ? 0 : seen_px < 3000 ? 1 : seen_px < 6000 ? 2 : 3;
+        per_size[bin].first += ok;
+        ++per_size[bin].second;
         if (!ok)
-          failures << QString("%1 id %2 view %3: %4 face %5 err %6 mm dθ %7° inliers %8 %9")
+          failures << QString(
+                          "%1 id %2 view %3 (%10 px): %4 face %5 err %6 mm dθ %7° inliers %8 %9")
                           .arg(lights[li])
                           .arg(id)
                           .arg(&T - poses.data())
@@ -282,7 +396,8 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
                           .arg(err * 1000, 0, 'f', 1)
                           .arg(dth / kDeg, 0, 'f', 1)
                           .arg(d.inliers)
-                          .arg(QString::fromStdString(d.reason));
+                          .arg(QString::fromStdString(d.reason))
+                          .arg(seen_px);
       }
     }
   }
@@ -290,27 +405,34 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
     qInfo("%s", qPrintable(f));
   for (const auto& [id, n] : per_object)
     qInfo("object %d: %d / %d views right", id, n.first, n.second);
+  for (const auto& [bin, n] : per_size)
+    qInfo("object seen on %s px: %d / %d views right",
+          std::array{"< 1500", "1500-3000", "3000-6000", ">= 6000"}[bin], n.first, n.second);
   for (const auto& [light, n] : per_light)
     qInfo("lighting %s: %d / %d views right", light.c_str(), n.first, n.second);
   qInfo("textured objects as the robot sees them: %d / %d views right (%.1f %%)", right, views,
         100.0 * right / views);
   qInfo("found but > 2 cm or > 10° off: %d", found_wrong_place);
-  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of all these views; measured
-  // 107 / 240 (44.6 %). The two big boxes (cereal, shoe) reach 66 / 80; the juice box and the
-  // book (faces 3–6.5 cm across, 20–50 px at these distances) are found in few views, and the
-  // dark preset in 12 / 60. The cylinders, now posed by PnP on their unwrapped label: the tea
-  // tin 9 / 32 (3 / 8 under normal, warm, cold; 0 / 8 dark), every one it reports right; the
-  // spice jar (5 cm across: 35–60 px) 0 / 32: too few of its SIFT matches are right (4–9 PnP
-  // inliers of 10–20 matches). These assertions guard what is reached against regression;
-  // they do not claim the target.
-  QVERIFY2(right >= 0.43 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
-  QVERIFY2(per_object[18].first >= 8, qPrintable(QString("tea-tin: %1").arg(per_object[18].first)));
+  const int visible = views - per_size[0].second, visible_right = right - per_size[0].first;
+  qInfo("views where the object shows on >= 1500 px: %d / %d right (%.1f %%)", visible_right,
+        visible, 100.0 * visible_right / visible);
+  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of these views; measured 171 / 240
+  // (71 %), 171 / 224 (76 %) of the views that show the object on at least 1500 px (16 views
+  // show it on less: the person's hand in front, or its edge only). The big boxes reach 73 / 80
+  // and the cracker box 30 / 32; the book (its 3 cm spine faces the robot) 16 / 32, the juice
+  // box 20 / 32, the cylinders 18 and 14 / 32 (a label shows 40–65 px across at these
+  // distances). These assertions guard what is reached against regression; they do not claim
+  // the target.
+  QVERIFY2(right >= 0.68 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
+  QVERIFY2(visible_right >= 0.72 * visible,
+           qPrintable(QString("%1 / %2").arg(visible_right).arg(visible)));
+  QVERIFY2(per_object[18].first >= 12,
+           qPrintable(QString("tea-tin: %1").arg(per_object[18].first)));
   const int big = per_object[5].first + per_object[15].first;
-  QVERIFY2(big >= 0.78 * (per_object[5].second + per_object[15].second),
+  QVERIFY2(big >= 0.85 * (per_object[5].second + per_object[15].second),
            qPrintable(QString("cereal + shoe box: %1").arg(big)));
-  // KNOWN SHORTFALL: a few reports are at a wrong place (measured 11 of 240 views: a face
-  // mislabelled by its size, or a sliver of a face); held below 8 %.
-  QVERIFY2(found_wrong_place < 0.08 * views, qPrintable(QString::number(found_wrong_place)));
+  // A report at a wrong place is worse than none: measured 1 of 240 views; held below 2 %.
+  QVERIFY2(found_wrong_place < 0.02 * views, qPrintable(QString::number(found_wrong_place)));
 }
 
 void TestVisionSurface::tracksAsTheCameraMoves() {
