@@ -35,13 +35,19 @@ void fitYaw(const UprightPoseWorkspace& ws, const std::vector<char>& use, double
 /// model points count once).
 int markFits(UprightPoseWorkspace& ws, double yaw, const Eigen::Vector3d& p, double tol,
              std::vector<char>& fits) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const double tol2 = tol * tol;
+  // The rotation about z written out: this runs for every hypothesis and correspondence.
+  const double co = std::cos(yaw), si = std::sin(yaw), tol2 = tol * tol;
   int count = 0, last_match = -1;
   fits.assign(ws.points.size(), 0);
   for (std::size_t i = 0; i < ws.points.size(); ++i) {
     const UprightCorrespondence& c = ws.points[i];
-    if ((R * c.p_model + p - c.p_measured).squaredNorm() < tol2 && c.match != last_match) {
+    const Eigen::Vector3d& m = c.p_model;
+    const double dz = m.z() + p.z() - c.p_measured.z();
+    if (dz * dz >= tol2)
+      continue;
+    const double dx = co * m.x() - si * m.y() + p.x() - c.p_measured.x();
+    const double dy = si * m.x() + co * m.y() + p.y() - c.p_measured.y();
+    if (dx * dx + dy * dy + dz * dz < tol2 && c.match != last_match) {
       fits[i] = 1;
       last_match = c.match;  // twins are adjacent: the second of a fitting pair is not counted
       ++count;

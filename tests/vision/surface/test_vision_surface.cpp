@@ -416,20 +416,20 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   const int visible = views - per_size[0].second, visible_right = right - per_size[0].first;
   qInfo("views where the object shows on >= 1500 px: %d / %d right (%.1f %%)", visible_right,
         visible, 100.0 * visible_right / visible);
-  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of these views; measured 171 / 240
-  // (71 %), 171 / 224 (76 %) of the views that show the object on at least 1500 px (16 views
-  // show it on less: the person's hand in front, or its edge only). The big boxes reach 73 / 80
-  // and the cracker box 30 / 32; the book (its 3 cm spine faces the robot) 16 / 32, the juice
-  // box 20 / 32, the cylinders 18 and 14 / 32 (a label shows 40–65 px across at these
-  // distances). These assertions guard what is reached against regression; they do not claim
-  // the target.
-  QVERIFY2(right >= 0.68 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
-  QVERIFY2(visible_right >= 0.72 * visible,
+  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of these views; measured 203 / 240
+  // (84.6 %), 203 / 224 (90.6 %) of the views that show the object on at least 1500 px (16
+  // views show it on less: the person's hand in front of it, or its edge only). The boxes reach
+  // 75 / 80 (cereal, shoe), 32 / 32 (cracker), 30 / 32 (book), 24 / 32 (juice box); the
+  // cylinders 21 / 32 each (a label shows 40–65 px across at these distances, and the upright
+  // pose finds 2–3 consistent matches where it needs 4). These assertions guard what is reached
+  // against regression; they do not claim the target.
+  QVERIFY2(right >= 0.8 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
+  QVERIFY2(visible_right >= 0.87 * visible,
            qPrintable(QString("%1 / %2").arg(visible_right).arg(visible)));
-  QVERIFY2(per_object[18].first >= 12,
-           qPrintable(QString("tea-tin: %1").arg(per_object[18].first)));
+  const int cylinders = per_object[17].first + per_object[18].first;
+  QVERIFY2(cylinders >= 36, qPrintable(QString("spice jar + tea tin: %1").arg(cylinders)));
   const int big = per_object[5].first + per_object[15].first;
-  QVERIFY2(big >= 0.85 * (per_object[5].second + per_object[15].second),
+  QVERIFY2(big >= 0.9 * (per_object[5].second + per_object[15].second),
            qPrintable(QString("cereal + shoe box: %1").arg(big)));
   // A report at a wrong place is worse than none: measured 1 of 240 views; held below 2 %.
   QVERIFY2(found_wrong_place < 0.02 * views, qPrintable(QString::number(found_wrong_place)));
