@@ -11,9 +11,11 @@ namespace handover::vision {
 
 struct SurfaceParams {
   SiftParams sift;
-  double ratio_test = 0.9;  ///< Lowe's ratio (Lowe 2004 uses 0.8; 0.75 is stricter).
-  int flann_checks = 48;    ///< Leaves the kd-trees visit per query.
-  int min_matches = 6;      ///< Ratio-test survivors needed to try a homography.
+  /// Lowe's ratio, looser than his 0.8: with depth the upright pose's 3D check rejects what it
+  /// lets through (0.75 → 0.9 measured +16 points of views right, no more wrong reports).
+  double ratio_test = 0.9;
+  int flann_checks = 48;  ///< Leaves the kd-trees visit per query.
+  int min_matches = 6;    ///< Ratio-test survivors needed to try a homography.
   /// RANSAC inliers to accept a lock: few, as a small face seen from 0.8 m has few; the quad's
   /// shape and, with depth, its metric size guard against false locks.
   int min_inliers = 7;

@@ -214,7 +214,8 @@ bool solveUprightPose(const UprightPoseParams& params, UprightPoseWorkspace& ws,
   ws.distinct.clear();
   double sq = 0.0;
   int fitted = 0;
-  std::vector<std::pair<int, int>> per_face;  // (view·2 + flipped, count)
+  auto& per_face = ws.per_face;
+  per_face.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (!ws.best_fits[i])
       continue;

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/vision/surface/object_database.h"
@@ -57,6 +58,7 @@ struct UprightPoseWorkspace {
   std::vector<UprightCorrespondence> points;
   std::vector<char> fits, best_fits;
   std::vector<cv::Point2f> distinct;
+  std::vector<std::pair<int, int>> per_face;  ///< (view · 2 + flipped, inliers)
 };
 
 /// Where a box face view lies on the object (sim/tools/render_object_images.cpp): its outward
