@@ -228,9 +228,8 @@ bool SurfaceObjectDetector::search(const RgbdFrame& frame, const std::vector<cv:
     const auto v = static_cast<std::size_t>(target_->row_view[static_cast<std::size_t>(row)]);
     const auto f = static_cast<std::size_t>(target_->row_feature[static_cast<std::size_t>(row)]);
     // Lowe's ratio test against the nearest neighbour elsewhere on the object: the database
-    // holds each spot at several scales (and, a box wearing its print on every face, on several
-    // faces), and those copies are not rivals. FLANN's L2 distances are squared, hence the
-    // squared ratio.
+    // holds each spot at several scales, and those copies are not rivals. FLANN's L2 distances
+    // are squared, hence the squared ratio.
     const float d0 = knn_dists_.at<float>(i, 0);
     float d1 = -1.0f;
     for (int j = 1; j < kKnn && d1 < 0.0f; ++j) {
