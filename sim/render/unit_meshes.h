@@ -20,12 +20,13 @@ struct MeshData {
   std::vector<std::uint32_t> indices;  ///< Triangles, counter-clockwise seen from outside.
 };
 
-/// Box: each face shows the whole texture (Stretched) or its face pair's cell (BoxNet), upright (image top towards +z; on the ±z faces
-/// towards +x) and unmirrored seen from outside. Cylinder: texture wrapped once round the side,
-/// its centre column facing +x, caps plain. Sphere: equirectangular, centre column facing +x,
-/// top row at +z. `segments` (≥ 4) is the number of segments round the cylinder's axis and the
-/// sphere's slices (the sphere has half as many stacks); the box ignores it.
-/// `layout` matters for the box only: BoxNet maps each face pair onto its cell of box_net.h.
+/// Box: each face shows the whole texture (Stretched) or its face pair's cell (BoxNet), upright
+/// (image top towards +z; on the ±z faces towards +x) and unmirrored seen from outside. Cylinder:
+/// texture wrapped once round the side, its centre column facing +x, caps plain. Sphere:
+/// equirectangular, centre column facing +x, top row at +z. `segments` (≥ 4) is the number of
+/// segments round the cylinder's axis and the sphere's slices (the sphere has half as many stacks);
+/// the box ignores it. `layout` matters for the box only: BoxNet maps each face pair onto its cell
+/// of box_net.h.
 MeshData makeUnitMesh(MeshShape shape, int segments,
                       TextureLayout layout = TextureLayout::Stretched);
 
