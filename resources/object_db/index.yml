@@ -10,7 +10,7 @@ objects:
       image: "images/1-juice-box-top.png"
       width_m: 4.0000000000000001e-02
       height_m: 6.5000000000000002e-02
-      features: 341
+      features: 339
    -
       id: 1
       name: juice-box
@@ -18,7 +18,7 @@ objects:
       image: "images/1-juice-box-end.png"
       width_m: 4.0000000000000001e-02
       height_m: 1.3000000000000000e-01
-      features: 770
+      features: 754
    -
       id: 1
       name: juice-box
@@ -26,7 +26,7 @@ objects:
       image: "images/1-juice-box-side.png"
       width_m: 6.5000000000000002e-02
       height_m: 1.3000000000000000e-01
-      features: 781
+      features: 771
    -
       id: 4
       name: book
@@ -34,7 +34,7 @@ objects:
       image: "images/4-book-top.png"
       width_m: 2.9999999999999999e-02
       height_m: 1.4999999999999999e-01
-      features: 606
+      features: 523
    -
       id: 4
       name: book
@@ -42,7 +42,7 @@ objects:
       image: "images/4-book-end.png"
       width_m: 2.9999999999999999e-02
       height_m: 2.0999999999999999e-01
-      features: 876
+      features: 723
    -
       id: 4
       name: book
@@ -50,7 +50,7 @@ objects:
       image: "images/4-book-side.png"
       width_m: 1.4999999999999999e-01
       height_m: 2.0999999999999999e-01
-      features: 886
+      features: 944
    -
       id: 5
       name: cereal-box
@@ -58,7 +58,7 @@ objects:
       image: "images/5-cereal-box-top.png"
       width_m: 1.2000000000000000e-01
       height_m: 1.9000000000000000e-01
-      features: 1103
+      features: 1146
    -
       id: 5
       name: cereal-box
@@ -66,7 +66,7 @@ objects:
       image: "images/5-cereal-box-end.png"
       width_m: 1.2000000000000000e-01
       height_m: 2.7000000000000002e-01
-      features: 1871
+      features: 1814
    -
       id: 5
       name: cereal-box
@@ -74,7 +74,7 @@ objects:
       image: "images/5-cereal-box-side.png"
       width_m: 1.9000000000000000e-01
       height_m: 2.7000000000000002e-01
-      features: 1596
+      features: 1738
    -
       id: 15
       name: shoe-box
@@ -82,7 +82,7 @@ objects:
       image: "images/15-shoe-box-top.png"
       width_m: 1.7999999999999999e-01
       height_m: 2.9999999999999999e-01
-      features: 2186
+      features: 2332
    -
       id: 15
       name: shoe-box
@@ -90,7 +90,7 @@ objects:
       image: "images/15-shoe-box-end.png"
       width_m: 1.7999999999999999e-01
       height_m: 1.1000000000000000e-01
-      features: 1228
+      features: 1255
    -
       id: 15
       name: shoe-box
@@ -98,7 +98,7 @@ objects:
       image: "images/15-shoe-box-side.png"
       width_m: 2.9999999999999999e-01
       height_m: 1.1000000000000000e-01
-      features: 1708
+      features: 1943
    -
       id: 16
       name: cracker-box
@@ -106,7 +106,7 @@ objects:
       image: "images/16-cracker-box-top.png"
       width_m: 5.9999999999999998e-02
       height_m: 1.6000000000000000e-01
-      features: 984
+      features: 953
    -
       id: 16
       name: cracker-box
@@ -114,7 +114,7 @@ objects:
       image: "images/16-cracker-box-end.png"
       width_m: 5.9999999999999998e-02
       height_m: 2.0999999999999999e-01
-      features: 1167
+      features: 1092
    -
       id: 16
       name: cracker-box
@@ -122,7 +122,7 @@ objects:
       image: "images/16-cracker-box-side.png"
       width_m: 1.6000000000000000e-01
       height_m: 2.0999999999999999e-01
-      features: 1110
+      features: 1176
    -
       id: 17
       name: spice-jar

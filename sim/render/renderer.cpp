@@ -25,7 +25,6 @@ namespace {
 constexpr std::array<int, 4> kLodSegments = {8, 12, 16, 24};
 constexpr int kLodCount = static_cast<int>(kLodSegments.size());
 constexpr double kMaxSilhouetteErrorPx = 0.75;
-constexpr GLenum kTextureMaxAnisotropy = 0x84FE;  // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
 // Box (stretched texture), box (box net), spheres by LOD, cylinders by LOD.
 constexpr int kMeshCount = 2 + 2 * kLodCount;
 constexpr int kBucketCount = 2 * kMeshCount * 2;  // (depth-visible?, mesh, textured?).
@@ -267,10 +266,11 @@ void Renderer::Impl::uploadTextures() {
   // Nearest mip level, bilinear within it: trilinear measured ~0.2 ms dearer per frame.
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  // Anisotropic filtering (GL 4.6 core, an extension llvmpipe has on 4.5): a print seen
-  // obliquely (a box's side, a label's curve) stays as sharp as a camera sees it, where the
-  // isotropic mip level would blur it by the foreshortening.
-  glTexParameterf(GL_TEXTURE_2D_ARRAY, kTextureMaxAnisotropy, 8.0f);
+  // Sharper by one mip level: a print seen obliquely (a box's side, a label's curve) is blurred
+  // by the isotropic level chosen for its foreshortened direction. Not anisotropic filtering:
+  // llvmpipe's anisotropic loop was seen to spin for minutes on one frame (a console test, the
+  // camera close to a textured object).
+  glTexParameterf(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_LOD_BIAS, -1.0f);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   uploaded_textures = n;

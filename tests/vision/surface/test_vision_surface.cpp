@@ -416,11 +416,11 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   const int visible = views - per_size[0].second, visible_right = right - per_size[0].first;
   qInfo("views where the object shows on >= 1500 px: %d / %d right (%.1f %%)", visible_right,
         visible, 100.0 * visible_right / visible);
-  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of these views; measured 203 / 240
-  // (84.6 %), 203 / 224 (90.6 %) of the views that show the object on at least 1500 px (16
+  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of these views; measured 200 / 240
+  // (83.3 %), 200 / 224 (89.3 %) of the views that show the object on at least 1500 px (16
   // views show it on less: the person's hand in front of it, or its edge only). The boxes reach
-  // 75 / 80 (cereal, shoe), 32 / 32 (cracker), 30 / 32 (book), 24 / 32 (juice box); the
-  // cylinders 21 / 32 each (a label shows 40–65 px across at these distances, and the upright
+  // 75 / 80 (cereal, shoe), 31 / 32 (cracker), 29 / 32 (book), 25 / 32 (juice box); the
+  // cylinders 22 and 18 / 32 (a label shows 40–65 px across at these distances, and the upright
   // pose finds 2–3 consistent matches where it needs 4). These assertions guard what is reached
   // against regression; they do not claim the target.
   QVERIFY2(right >= 0.8 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
@@ -431,7 +431,7 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   const int big = per_object[5].first + per_object[15].first;
   QVERIFY2(big >= 0.9 * (per_object[5].second + per_object[15].second),
            qPrintable(QString("cereal + shoe box: %1").arg(big)));
-  // A report at a wrong place is worse than none: measured 1 of 240 views; held below 2 %.
+  // A report at a wrong place is worse than none: measured 2 of 240 views; held below 2 %.
   QVERIFY2(found_wrong_place < 0.02 * views, qPrintable(QString::number(found_wrong_place)));
 }
 
