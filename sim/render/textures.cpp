@@ -127,7 +127,7 @@ void drawPrint(cv::Mat& img, cv::RNG& rng) {
   };
   const int fonts[] = {cv::FONT_HERSHEY_SIMPLEX, cv::FONT_HERSHEY_DUPLEX, cv::FONT_HERSHEY_TRIPLEX,
                        cv::FONT_HERSHEY_COMPLEX};
-  // Text of `height_m` capital height at `origin`, scaled down to fit `max_width_m`.
+  // Text of `height_m` capital height at a random place, scaled down to fit `max_width_m`.
   const auto text = [&](const std::string& t, double height_m, double max_width_m,
                         const cv::Scalar& colour, double weight) {
     const int font = fonts[rng.uniform(0, 4)];

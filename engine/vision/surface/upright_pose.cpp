@@ -145,8 +145,9 @@ double boxFaceDepthAgreement(const ObjectView& view, const BoxFaceFrame& frame,
       const Eigen::Vector3d p = T_camera_object * boxFacePoint(view, frame, box_size, px, flipped);
       if (p.z() <= 0.0)
         continue;
-      const int u = static_cast<int>(std::lround(K.fx * p.x() / p.z() + K.cx));
-      const int v = static_cast<int>(std::lround(K.fy * p.y() / p.z() + K.cy));
+      const Eigen::Vector2d uv = K.project(p);
+      const int u = static_cast<int>(std::lround(uv.x())),
+                v = static_cast<int>(std::lround(uv.y()));
       if (u < 0 || v < 0 || u >= depth_m.cols || v >= depth_m.rows)
         continue;
       const float z = depth_m(v, u);

@@ -310,9 +310,10 @@ void TestVisionSurface::uprightFaceHomographyMapsTheModel() {
     for (const cv::Point2f px : {cv::Point2f(0, 0), cv::Point2f(100, 250), cv::Point2f(380, 500)}) {
       const Eigen::Vector3d p = T_camera_object * boxFacePoint(side, frame, size, px, flipped);
       const cv::Vec3d q = H * cv::Vec3d(px.x, px.y, 1.0);
-      QVERIFY2(std::abs(q[0] / q[2] - (K.fx * p.x() / p.z() + K.cx)) < 1e-4,
-               qPrintable(QString("%1 vs %2").arg(q[0] / q[2]).arg(K.fx * p.x() / p.z() + K.cx)));
-      QVERIFY(std::abs(q[1] / q[2] - (K.fy * p.y() / p.z() + K.cy)) < 1e-4);
+      const Eigen::Vector2d uv = K.project(p);
+      QVERIFY2(std::abs(q[0] / q[2] - uv.x()) < 1e-4,
+               qPrintable(QString("%1 vs %2").arg(q[0] / q[2]).arg(uv.x())));
+      QVERIFY(std::abs(q[1] / q[2] - uv.y()) < 1e-4);
     }
   }
   const auto box = boxSizeOf(*shippedDb()->find("cracker-box"));
