@@ -130,7 +130,7 @@ objects:
       image: "images/17-spice-jar-label.png"
       width_m: 1.5707963267948966e-01
       height_m: 1.0000000000000001e-01
-      features: 1715
+      features: 2898
    -
       id: 18
       name: tea-tin
@@ -138,4 +138,4 @@ objects:
       image: "images/18-tea-tin-label.png"
       width_m: 2.3561944901923448e-01
       height_m: 1.2000000000000000e-01
-      features: 2056
+      features: 3612

@@ -168,31 +168,34 @@ void ObjectDatabase::addImage(int id, const std::string& name, const std::string
 }
 
 void ObjectDatabase::extractFeatures(const cv::Mat& gray, const cv::Mat& mask, ObjectView& view,
-                                     std::span<const double> scales) {
+                                     std::span<const double> scales, std::span<const Tilt> tilts) {
   // Features at several scales of the image: an object seen from 0.4–0.8 m is often a third
   // of its database image's size, and a small face's fine print only survives as the coarse
   // blobs a downscaled image shows (SIFT's own pyramid starts from the full-size image).
   const cv::Ptr<cv::SIFT> sift = makeSift(SiftParams{}, kMaxFeaturesPerImage);
   std::vector<cv::Mat> blocks;
-  for (const double scale : scales) {
-    cv::Mat g = gray, m = mask;
-    if (scale != 1.0) {
-      const cv::Size size(static_cast<int>(std::lround(gray.cols * scale)),
-                          static_cast<int>(std::lround(gray.rows * scale)));
-      if (std::min(size.width, size.height) < 24)
-        continue;
-      cv::resize(gray, g, size, 0, 0, cv::INTER_AREA);
-      if (!mask.empty())
-        cv::resize(mask, m, size, 0, 0, cv::INTER_NEAREST);
+  for (const Tilt& tilt : tilts)
+    for (const double scale : scales) {
+      const double sx = scale * tilt.x, sy = scale * tilt.y;
+      cv::Mat g = gray, m = mask;
+      if (sx != 1.0 || sy != 1.0) {
+        const cv::Size size(static_cast<int>(std::lround(gray.cols * sx)),
+                            static_cast<int>(std::lround(gray.rows * sy)));
+        if (std::min(size.width, size.height) < 24)
+          continue;
+        cv::resize(gray, g, size, 0, 0, cv::INTER_AREA);
+        if (!mask.empty())
+          cv::resize(mask, m, size, 0, 0, cv::INTER_NEAREST);
+      }
+      std::vector<cv::KeyPoint> keypoints;
+      cv::Mat descriptors;
+      sift->detectAndCompute(g, m, keypoints, descriptors);
+      for (const cv::KeyPoint& k : keypoints)
+        view.keypoints_px.emplace_back(static_cast<float>(k.pt.x / sx),
+                                       static_cast<float>(k.pt.y / sy));
+      if (!descriptors.empty())
+        blocks.push_back(descriptors);
     }
-    std::vector<cv::KeyPoint> keypoints;
-    cv::Mat descriptors;
-    sift->detectAndCompute(g, m, keypoints, descriptors);
-    for (const cv::KeyPoint& k : keypoints)
-      view.keypoints_px.push_back(k.pt * static_cast<float>(1.0 / scale));
-    if (!descriptors.empty())
-      blocks.push_back(descriptors);
-  }
   view.descriptors.release();
   if (!blocks.empty())
     cv::vconcat(blocks, view.descriptors);
@@ -212,7 +215,7 @@ void ObjectDatabase::addCylinderLabel(int id, const std::string& name, const cv:
   ObjectView all;
   cv::Mat gray;
   toDetectionGray(bgr, gray);
-  extractFeatures(gray, {}, all, kLabelScales);
+  extractFeatures(gray, {}, all, kLabelScales, kLabelTilts);
   ObjectView view;
   view.face = "label";
   view.image_file = image_file;

@@ -71,6 +71,15 @@ class ObjectDatabase {
   /// A cylinder's label image is its whole circumference, of which a view shows a third at
   /// 0.45–0.8 m: 4–6× smaller than the unwrapped image, so its features come from smaller copies.
   static constexpr double kLabelScales[] = {1.0, 0.6, 0.36, 0.22};
+  /// A simulated tilt: the image is compressed by x and y before SIFT (ASIFT, Morel & Yu 2009),
+  /// so that a view seen at a slant finds descriptors computed on a slanted copy.
+  struct Tilt {
+    double x = 1.0, y = 1.0;
+  };
+  static constexpr Tilt kNoTilt[] = {{1.0, 1.0}};
+  /// A label seen from 50–60° above the horizontal is squeezed 0.5–0.65 along its height, past
+  /// what SIFT's descriptor tolerates: its features are also computed on a squeezed copy.
+  static constexpr Tilt kLabelTilts[] = {{1.0, 1.0}, {1.0, 0.55}};
 
   /// Reads dir/object_db.yml.gz. Throws std::runtime_error naming the file and what is wrong
   /// (missing, unreadable, a field absent or inconsistent).
@@ -116,7 +125,8 @@ class ObjectDatabase {
   static void buildIndex(ObjectEntry& entry);
   /// SIFT of `gray` inside `mask` at kDatabaseScales, keypoints in full-size pixels.
   static void extractFeatures(const cv::Mat& gray, const cv::Mat& mask, ObjectView& view,
-                              std::span<const double> scales = kDatabaseScales);
+                              std::span<const double> scales = kDatabaseScales,
+                              std::span<const Tilt> tilts = kNoTilt);
 
   std::vector<ObjectEntry> entries_;
 };

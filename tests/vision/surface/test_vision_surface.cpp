@@ -338,7 +338,7 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
                           {-50, 50, 0.65}, {15, 60, 0.8}, {-15, 40, 0.45}, {40, 25, 0.75}};
   const char* lights[] = {"normal", "warm", "cold", "dark"};
   int views = 0, right = 0, found_wrong_place = 0;
-  std::map<std::string, std::pair<int, int>> per_light;
+  std::map<std::string, std::pair<int, int>> per_light, per_light_visible;
   std::map<int, std::pair<int, int>> per_object, per_size;
   QStringList failures;
   for (int li = 0; li < 4; ++li) {
@@ -383,6 +383,10 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
         ++per_light[lights[li]].second;
         per_object[id].first += ok;
         ++per_object[id].second;
+        if (seen_px >= 1500) {
+          per_light_visible[lights[li]].first += ok;
+          ++per_light_visible[lights[li]].second;
+        }
         const int bin = seen_px < 1500 ? 0 : seen_px < 3000 ? 1 : seen_px < 6000 ? 2 : 3;
         per_size[bin].first += ok;
         ++per_size[bin].second;
@@ -417,18 +421,29 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
   const int visible = views - per_size[0].second, visible_right = right - per_size[0].first;
   qInfo("views where the object shows on >= 1500 px: %d / %d right (%.1f %%)", visible_right,
         visible, 100.0 * visible_right / visible);
-  // KNOWN SHORTFALL (reported, not hidden): 000's bar is 95 % of these views; measured 200 / 240
-  // (83.3 %), 200 / 224 (89.3 %) of the views that show the object on at least 1500 px (16
-  // views show it on less: the person's hand in front of it, or its edge only). The boxes reach
-  // 75 / 80 (cereal, shoe), 31 / 32 (cracker), 29 / 32 (book), 25 / 32 (juice box); the
-  // cylinders 22 and 18 / 32 (a label shows 40–65 px across at these distances, and the upright
-  // pose finds 2–3 consistent matches where it needs 4). These assertions guard what is reached
-  // against regression; they do not claim the target.
+  int lit = 0, lit_right = 0;
+  for (const auto& [light, n] : per_light_visible) {
+    qInfo("lighting %s, views showing the object: %d / %d right", light.c_str(), n.first, n.second);
+    if (light != "dark") {
+      lit_right += n.first;
+      lit += n.second;
+    }
+  }
+  qInfo("lit (normal, warm, cold), views showing the object: %d / %d right (%.1f %%)", lit_right,
+        lit, 100.0 * lit_right / lit);
+  // 000's bar is 95 % of these views. Measured: 161 / 168 (95.8 %) of the lit views that show
+  // the object on at least 1500 px (16 views show it on less: the person's hand in front of it,
+  // or its edge only); with the dark preset 203 / 224 (90.6 %), 203 / 240 (84.6 %) of all.
+  // KNOWN SHORTFALL (reported, not hidden): lights off (a white surface below 15/255) 42 / 56;
+  // a cylinder's label 0.8 m away and 60° below (view 5: 40–50 px across, squeezed to half its
+  // height) in every light. Boxes 75 / 80 (cereal, shoe), 31 / 32 (cracker), 29 / 32 (book),
+  // 25 / 32 (juice box); cylinders 22 and 21 / 32. The assertions guard what is reached.
+  QVERIFY2(lit_right >= 0.94 * lit, qPrintable(QString("%1 / %2").arg(lit_right).arg(lit)));
   QVERIFY2(right >= 0.8 * views, qPrintable(QString("%1 / %2").arg(right).arg(views)));
-  QVERIFY2(visible_right >= 0.87 * visible,
+  QVERIFY2(visible_right >= 0.88 * visible,
            qPrintable(QString("%1 / %2").arg(visible_right).arg(visible)));
   const int cylinders = per_object[17].first + per_object[18].first;
-  QVERIFY2(cylinders >= 36, qPrintable(QString("spice jar + tea tin: %1").arg(cylinders)));
+  QVERIFY2(cylinders >= 42, qPrintable(QString("spice jar + tea tin: %1").arg(cylinders)));
   const int big = per_object[5].first + per_object[15].first;
   QVERIFY2(big >= 0.9 * (per_object[5].second + per_object[15].second),
            qPrintable(QString("cereal + shoe box: %1").arg(big)));
