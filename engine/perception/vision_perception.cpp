@@ -149,6 +149,7 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   if (in_hand && vision::hasTarget(out_.packet.status)) {
     p_world_track_ = frame.T_world_camera * out_.packet.p_camera_target;
     track_stamp_s_ = frame.stamp_s;
+    track_source_ = source_;
     if (!cylinders_.empty() || !hand_zones_.empty()) {
       track_cylinders_ = cylinders_;
       track_hand_zones_ = hand_zones_;
@@ -348,7 +349,25 @@ void VisionPerception::carriedObject(const CameraFrame& frame) {
     s = &skin_.detect(frame);
   const bool s_hand = s != nullptr && s->found() &&
                       admissible(s->packet.p_camera_target, expected, "skin", refused_);
-  const bool s_ok = s_hand && s->packet.status == VisionStatus::ObjectSegmented;
+  bool s_ok = s_hand && s->packet.status == VisionStatus::ObjectSegmented;
+  // Skin taking over from the wrist model (which lost the arm, at the Kinect's 0.4 m) must
+  // continue its target: colour is the weaker cue (a glove, a skin-coloured object), and a
+  // candidate that jumps is another part of the arm (gloved-giver: the bare forearm by the
+  // glove, 5 cm from the block the wrist model held). The engine carries the last target
+  // through the blind part of the approach instead.
+  if (s_ok && !w_ok && p_world_track_ && track_source_ == "wrist" &&
+      frame.stamp_s - track_stamp_s_ <= settings_.detector_switch_memory_s) {
+    const double d = (frame.T_world_camera * s->packet.p_camera_target - *p_world_track_).norm();
+    if (d > settings_.detector_switch_gate_m) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "; skin's candidate refused: %.3f m from the wrist model's target of %.2f s "
+                    "ago (> %.3f m)",
+                    d, frame.stamp_s - track_stamp_s_, settings_.detector_switch_gate_m);
+      refused_ += text;
+      s_ok = false;
+    }
+  }
 
   // The arm is never the body, whether or not an object is found in its hand.
   if (w_arm)

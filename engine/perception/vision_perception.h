@@ -80,6 +80,11 @@ struct VisionPerceptionSettings {
   /// A second detector's candidate replaces the primary one only when it is this much nearer
   /// to request.p_world_expected.
   double prefer_expected_margin_m = 0.05;
+  /// Skin takes over a carried object from the wrist model that tracked it within the last
+  /// `detector_switch_memory_s` only when its target lies within `detector_switch_gate_m` of
+  /// the wrist model's last one (see carriedObject).
+  double detector_switch_memory_s = 0.5;
+  double detector_switch_gate_m = 0.04;
   /// Skin's palm is refused when it lies this far on the elbow's side of the wrist model's
   /// wrist (with a glove the nearest skin is the bare forearm, its middle 15 cm from the palm's;
   /// the wrist model places its wrist within a few centimetres).
@@ -182,6 +187,7 @@ class VisionPerception : public Perception {
   // The own track (track_memory_s): the last accepted hand or carried-object target.
   std::optional<Eigen::Vector3d> p_world_track_;
   double track_stamp_s_ = 0.0;
+  std::string track_source_;                 // the detector that gave it
   std::optional<Eigen::Vector3d> expected_;  // this frame's expected target (world)
 
   // Surface confirmation: consecutive hits agreeing in the world.
