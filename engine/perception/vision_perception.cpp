@@ -9,6 +9,7 @@
 
 #include "engine/vision/skin/hand_point.h"
 #include "engine/vision/skin/skin_range.h"
+#include "engine/vision/surface/upright_pose.h"
 
 namespace handover::perception {
 
@@ -433,6 +434,30 @@ void VisionPerception::carriedObject(const CameraFrame& frame) {
     out_.fingers_in_grasp_area = fingers_.fingers;
 }
 
+std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(
+    const vision::SurfaceDetection& d, const CameraFrame& frame) const {
+  // The object's height from the database: a box's three faces, a cylinder's label.
+  const vision::ObjectEntry* entry = database_->find(std::to_string(d.object_id));
+  if (entry == nullptr)
+    return std::nullopt;
+  std::optional<double> height_m;
+  if (const auto box = vision::boxSizeOf(*entry))
+    height_m = box->z();
+  for (const vision::ObjectView& v : entry->views)
+    if (!height_m && v.radius_m > 0.0 && v.height_m > 0.0)
+      height_m = v.height_m;
+  if (!height_m)
+    return std::nullopt;
+  // The pads' centre Grip_height / 2 + 5 mm below the top, where the engine's held-object
+  // geometry (phase_geometry.h) and the simulator's grasp centre have it: the detector's point
+  // is the matched face's centre, at mid-height on a side (or a label), on the top for a top.
+  const double grip_below_top_m = settings_.wrist.gripper.grip_height_m / 2 + 0.005;
+  const double rise_m =
+      d.face == "top" ? -grip_below_top_m : std::max(0.0, *height_m / 2 - grip_below_top_m);
+  return d.p_camera_centre +
+         frame.T_world_camera.linear().transpose() * Eigen::Vector3d(0.0, 0.0, rise_m);
+}
+
 void VisionPerception::loadFreeHand(const CameraFrame& frame) {
   // Both run: skin gives the open palm (002), the wrist model the hand where colour fails and
   // the forearm, which the body check must not take for the body.
@@ -539,6 +564,8 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
     return;
   }
   setTarget(d.p_camera_centre, VisionStatus::ObjectOnSurface, "surface");
+  if (const auto p_grip = surfaceGraspCentre(d, frame))
+    out_.p_camera_grasp_centre = *p_grip;
   // Eq. 4 on the object's visible outline (common to both tasks, 000 Fig. 3 and 7).
   if (!depth_.empty() && d.mask.size() == depth_.size()) {
     const vision::GraspArea ga = vision::measureGraspArea(d.mask, depth_, frame.intrinsics,

@@ -162,6 +162,9 @@ class VisionPerception : public Perception {
                        bool with_masks = true);
   /// A detector's point may be the target: in front of the camera and, when the target is
   /// expected somewhere, within expected_gate_m of it. Otherwise says why in `why`.
+  /// Where the pads go on a surface object (camera frame): nothing without its height.
+  std::optional<Eigen::Vector3d> surfaceGraspCentre(const vision::SurfaceDetection& d,
+                                                    const CameraFrame& frame) const;
   bool admissible(const Eigen::Vector3d& p_camera,
                   const std::optional<Eigen::Vector3d>& p_world_expected, const char* what,
                   std::string& why) const;

@@ -53,6 +53,8 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
     Eigen::Vector3d p = *in.target->p_world_skeleton_hand -
                         R.col(2) * (ctx.settings.tracking_standoff_m + kGraspDepthM);
     p.x() = std::max(p.x(), watchPose(ctx, in).translation().x());
+    if (relook_offset_)
+      p += relook_offset_(ctx, in);
     if ((p - T_world_view_.translation()).norm() > 0.05)
       T_world_view_ = makePose(R, p);
   }
@@ -155,6 +157,10 @@ void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   trigger_ = control::CloseTrigger(ctx.settings.close);
   p_world_skeleton_start_ = in.target->p_world_skeleton_hand;
   backing_off_ = false;
+  const Eigen::Vector3d p_goal = ctx.board.p_world_grasp + offset_(ctx, in);
+  const Eigen::Vector3d p_tcp = in.arm->T_world_tcp.translation();
+  rising_ = to_palm_ && p_goal.z() - p_tcp.z() > 0.03;
+  p_world_rise_ = Eigen::Vector3d(p_tcp.x(), p_tcp.y(), p_goal.z());
 }
 
 PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
@@ -175,8 +181,9 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
       return PhaseResult::retry(track_phase_, "the hand blocked the grasp: again, higher");
     return PhaseResult::running();
   }
-  // While the camera still sees the target (beyond its minimum range) a slow drift is followed.
-  if (target.seen)
+  // While the camera still sees the target (beyond its minimum range) a slow drift is followed;
+  // not onto a palm, which the held object hides once the tool is level with or above it.
+  if (target.seen && !to_palm_)
     ctx.board.p_world_grasp = target.p_world_mean;
   // Blind below the Kinect's range, the body tracker still sees the hand: if it moved, the
   // grasp point is stale — track it again instead of closing on air.
@@ -187,6 +194,15 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   }
   const Eigen::Isometry3d goal =
       makePose(ctx.board.T_world_home.linear(), ctx.board.p_world_grasp + offset_(ctx, in));
+  if (rising_) {
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = makePose(goal.linear(), p_world_rise_);
+    // At the tracking distance, not yet toward the hand: the separation to the body scales it.
+    out.max_speed_m_s = ctx.settings.transport_speed_m_s;
+    out.gain_1_s = ctx.settings.approach_gain_1_s;
+    rising_ = positionError(in.arm->T_world_tcp, out.T_world_goal) > 0.01;
+    return PhaseResult::running();
+  }
   const double distance = positionError(in.arm->T_world_tcp, goal);
   out.motion = PhaseCommand::Motion::Pose;
   out.T_world_goal = goal;

@@ -27,8 +27,15 @@ Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs& in);
 /// Waits, at a view pose, until perception reports the target (and its graspability).
 class FindTargetPhase : public Phase {
  public:
-  FindTargetPhase(const char* name, const char* announcement, perception::Goal goal, PoseFn view)
-      : name_(name), announcement_(announcement), goal_(goal), view_(view) {}
+  /// relook_offset: added to the view taken again from where the body tracker says the hand
+  /// went (nullptr: level with it).
+  FindTargetPhase(const char* name, const char* announcement, perception::Goal goal, PoseFn view,
+                  GoalOffset relook_offset = nullptr)
+      : name_(name),
+        announcement_(announcement),
+        goal_(goal),
+        view_(view),
+        relook_offset_(relook_offset) {}
   const char* name() const override { return name_; }
   const char* announcement() const override { return announcement_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.find_s; }
@@ -41,6 +48,7 @@ class FindTargetPhase : public Phase {
   const char* announcement_;
   perception::Goal goal_;
   PoseFn view_;
+  GoalOffset relook_offset_;
   const char* timeout_failure_ = "not_found";
   Eigen::Isometry3d T_world_view_ = Eigen::Isometry3d::Identity();
   int sightings_ = 0;
@@ -100,6 +108,11 @@ class ApproachPhase : public Phase {
   const char* track_phase_;
   control::CloseTrigger trigger_;
   std::optional<Eigen::Vector3d> p_world_skeleton_start_;
+  /// Onto a palm tracked from below the over-palm height (to-human tracks it from beside, level
+  /// with it): up first, at the tracking distance, so the held object never passes under the
+  /// fingers.
+  bool rising_ = false;
+  Eigen::Vector3d p_world_rise_ = Eigen::Vector3d::Zero();
   /// Blocked short of the goal: backing off to the tracking distance (where the camera sees
   /// the target again) before tracking it once more for a raised grasp.
   bool backing_off_ = false;

@@ -95,10 +95,35 @@ Eigen::Vector3d overPalm(const PhaseContext& ctx, const PhaseInputs&) {
   return -R.col(2) * held.ahead_m + Eigen::Vector3d(0, 0, held.below_m + 0.015 + 0.03);
 }
 
-/// While tracking the hand the tcp stays 10 cm above the palm: the palm is then ~0.18 m below
-/// the camera's axis, inside the image at the tracking distance (over the palm it would not be).
-Eigen::Vector3d trackAbovePalm(const PhaseContext&, const PhaseInputs&) {
-  return Eigen::Vector3d(0.0, 0.0, 0.10);
+/// The held object fills the lower middle of the eye-in-hand view (the juice box: rows 245–480
+/// and columns 180–460 of 640 × 480, measured on natural-receiver's frames): a palm held out
+/// below the camera, where the approach from above needs it, hides behind it. So the palm is
+/// watched and tracked from beside it: the tcp 17 cm aside along the image's x, level with the
+/// palm, puts it at column ~100 and row ~345, clear of the object. The approach then rises to
+/// the over-palm height there, at the tracking distance, and goes in level (ApproachPhase), so
+/// the object never passes under or through the fingers.
+constexpr double kBesidePalmM = 0.17;
+
+/// The camera's x (image right) in the world, level, at the tool's home orientation.
+Eigen::Vector3d imageRightInWorld(const PhaseContext& ctx) {
+  const control::ArmModel& model = ctx.model;
+  const Eigen::Matrix3d R_tool_camera =
+      (model.T_flange_tcp.inverse() * model.T_flange_camera).linear();
+  Eigen::Vector3d x = ctx.board.T_world_home.linear() * R_tool_camera.col(0);
+  x.z() = 0.0;
+  return x.normalized();
+}
+
+Eigen::Vector3d trackBesidePalm(const PhaseContext& ctx, const PhaseInputs&) {
+  return kBesidePalmM * imageRightInWorld(ctx);
+}
+
+/// The watch pose as low as a palm is held out (0.8 m) and as far aside.
+Eigen::Isometry3d watchHandFromBeside(const PhaseContext& ctx, const PhaseInputs& in) {
+  Eigen::Isometry3d T = watchPose(ctx, in);
+  T.translation() += kBesidePalmM * imageRightInWorld(ctx);
+  T.translation().z() = 0.80;
+  return T;
 }
 
 /// From the table to the human high and from behind: the held object must not sweep through
@@ -109,14 +134,16 @@ Eigen::Isometry3d highWaypoint(const PhaseContext& ctx, const PhaseInputs&) {
 
 /// Lowers the object onto the palm until the palm bears it: the upward force grows by 1 N
 /// over what it was in the air (the object's weight leaves the gripper), or the human already
-/// pulls on it.
+/// pulls on it. Down by at most 10 cm: the over-palm pose leaves 1 cm under the object, and
+/// the palm's height is known only as well as vision measured it (the skin palm point seen
+/// from level: ~4 cm high in natural-receiver).
 class OntoPalmPhase : public Phase {
  public:
   const char* name() const override { return "onto-palm"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext&, const PhaseInputs& in) override {
     goal_ = in.arm->T_world_tcp;
-    goal_.translation().z() -= 0.06;
+    goal_.translation().z() -= 0.10;
     start_f_ = in.f_ext_world.head<3>();
     contact_s_ = 0.0;
   }
@@ -209,9 +236,10 @@ PhaseList toHumanPhases() {
   // limit and sweeps the object past the waiting hand.
   phases.push_back(std::make_unique<MovePhase>("to-human", nullptr, &highWaypoint, 0.25));
   phases.push_back(std::make_unique<FindTargetPhase>("find-hand", announce::kHoldHandOut,
-                                                     perception::Goal::LoadFreeHand, &watchPose));
+                                                     perception::Goal::LoadFreeHand,
+                                                     &watchHandFromBeside, &trackBesidePalm));
   phases.push_back(std::make_unique<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
-                                                perception::Goal::LoadFreeHand, &trackAbovePalm,
+                                                perception::Goal::LoadFreeHand, &trackBesidePalm,
                                                 "find-hand"));
   phases.push_back(std::make_unique<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand,
                                                    &overPalm, true, "track-hand"));

@@ -8,4 +8,4 @@ handover_add_test(test_engine_episodes SOURCES test_engine_episodes.cpp
 handover_add_test(test_engine_episodes_vision SOURCES test_engine_episodes.cpp
   LIBS handover_episode LABELS slow TIMEOUT 2400)
 target_compile_definitions(test_engine_episodes_vision PRIVATE
-  HANDOVER_EPISODES_VISION="natural-giver,leaning-in,dark-giver,gloved-giver")
+  HANDOVER_EPISODES_VISION="natural-giver,natural-receiver,leaning-in,dark-giver,gloved-giver")

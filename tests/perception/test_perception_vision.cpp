@@ -67,6 +67,7 @@ class TestPerceptionVision : public QObject {
   void fingersAcrossTheGraspAreaAreFlagged();
   void loadFreeHandAgainstTruth();
   void surfaceObjectIsConfirmedBeforeReported();
+  void surfaceObjectIsGrippedBelowItsTop();
   void nearestBodyPointIsTheBodyNotTheArm();
   void noGoalFindsNothingButTheBody();
 };
@@ -305,6 +306,45 @@ void TestPerceptionVision::loadFreeHandAgainstTruth() {
   // refuse skin's "palm" on the bare forearm (16 cm off); its own hand point at 1.0 m is 11 cm
   // off.
   QVERIFY2(within_8cm >= found * 3 / 4, qPrintable(QString("%1/%2").arg(within_8cm).arg(found)));
+}
+
+void TestPerceptionVision::surfaceObjectIsGrippedBelowItsTop() {
+  // natural-receiver's juice box (13 cm) seen from the robot's side: the detector reports the
+  // matched side's centre, at mid-height; the grip goes 2.5 cm below the top, where the
+  // held-object geometry and the simulator's grasp centre have it (it was gripped 4.2 cm low,
+  // hung 4 cm higher than the over-palm pose assumed, and never reached the palm).
+  test::VisionScene scene(scenario("natural-receiver", "juice-box", {}, 0.5));
+  VisionPerception& p = sharedPerception();
+  p.reset();
+  Request r;
+  r.goal = Goal::SurfaceObject;
+  r.object_id = 1;
+  const sim::SimObject& object = scene.world().taskObject();
+  const Eigen::Vector3d centre = object.T_world_object().translation();
+  const double top_z = centre.z() + object.spec().size_m.z() / 2;
+  const Eigen::Vector3d toward_robot = object.T_world_object().linear() * -Eigen::Vector3d::UnitX();
+  constexpr double kDeg = 3.14159265358979 / 180.0;
+  int reported = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Isometry3d T =
+        test::cameraOblique(centre, toward_robot, (5 + k) * kDeg, 30 * kDeg, 0.55 - 0.005 * k);
+    scene.step(1.0 / 30.0);
+    test::SceneView view;
+    scene.view(T, view);
+    const Percept& out = p.perceive(r, view.frame);
+    if (out.packet.status != VisionStatus::ObjectOnSurface)
+      continue;
+    ++reported;
+    QVERIFY(out.p_camera_grasp_centre.has_value());
+    const Eigen::Vector3d p_target = view.frame.T_world_camera * out.packet.p_camera_target;
+    const Eigen::Vector3d p_grip = view.frame.T_world_camera * *out.p_camera_grasp_centre;
+    qInfo("frame %d: face centre %.1f mm, grip %.1f mm below the top", k,
+          (top_z - p_target.z()) * 1000, (top_z - p_grip.z()) * 1000);
+    QVERIFY2(std::abs(top_z - p_grip.z() - 0.025) < 0.01,
+             qPrintable(QString::number(top_z - p_grip.z())));
+    QVERIFY((p_grip.head<2>() - p_target.head<2>()).norm() < 1e-9);  // straight up from it
+  }
+  QVERIFY2(reported >= 3, qPrintable(QString::number(reported)));
 }
 
 void TestPerceptionVision::surfaceObjectIsConfirmedBeforeReported() {

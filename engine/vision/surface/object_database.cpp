@@ -119,9 +119,16 @@ void ObjectDatabase::buildIndex(ObjectEntry& entry) {
     }
   }
   cv::vconcat(blocks, entry.all_descriptors);
-  // 4 randomised kd-trees: FLANN's usual choice for SIFT (Muja & Lowe).
+  // 4 randomised kd-trees: FLANN's usual choice for SIFT (Muja & Lowe). Their randomness
+  // comes from cv::theRNG(), the thread's global generator: seeded here, so that the trees, and
+  // with them the matches, do not depend on what the process did before (an episode run after
+  // others in one process ended differently: natural-receiver in test_engine_episodes_vision).
+  cv::RNG& rng = cv::theRNG();
+  const cv::RNG saved = rng;
+  rng = cv::RNG(0x5eed);
   entry.index =
       std::make_shared<cv::flann::Index>(entry.all_descriptors, cv::flann::KDTreeIndexParams(4));
+  rng = saved;
 }
 
 void ObjectDatabase::addImage(int id, const std::string& name, const std::string& face,

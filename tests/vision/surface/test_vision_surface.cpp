@@ -74,6 +74,7 @@ class TestVisionSurface : public QObject {
   void wrongObjectIsNotFound();
   void uprightPoseFromTwoFacesAndOutliers();
   void uprightFaceHomographyMapsTheModel();
+  void matcherDoesNotDependOnTheGlobalRng();
   void texturedObjectsAsTheRobotSeesThem();
   void tracksAsTheCameraMoves();
   void teachFromViewThenFindInAnother();
@@ -319,6 +320,25 @@ void TestVisionSurface::uprightFaceHomographyMapsTheModel() {
   const auto box = boxSizeOf(*shippedDb()->find("cracker-box"));
   QVERIFY(box.has_value());
   QVERIFY(((*box) - size).norm() < 1e-9);
+}
+
+void TestVisionSurface::matcherDoesNotDependOnTheGlobalRng() {
+  // FLANN's randomised kd-trees draw on cv::theRNG(): an episode run after others in one
+  // process matched differently from the same episode alone. Two loads with the global
+  // generator in different states must give the same neighbours for the same queries.
+  const std::filesystem::path dir = defaultObjectDbDir();
+  cv::theRNG() = cv::RNG(1);
+  const ObjectDatabase a = ObjectDatabase::load(dir);
+  cv::theRNG() = cv::RNG(987654321);
+  const ObjectDatabase b = ObjectDatabase::load(dir);
+  const ObjectEntry& ea = *a.find("tea-tin");
+  const ObjectEntry& eb = *b.find("tea-tin");
+  // Queries: another object's descriptors, whose approximate neighbours depend on the trees.
+  const cv::Mat queries = a.find("cereal-box")->all_descriptors.rowRange(0, 400);
+  cv::Mat ia, da, ib, db;
+  ea.index->knnSearch(queries, ia, da, 4, cv::flann::SearchParams(48));
+  eb.index->knnSearch(queries, ib, db, 4, cv::flann::SearchParams(48));
+  QCOMPARE(cv::countNonZero(ia != ib), 0);
 }
 
 void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
