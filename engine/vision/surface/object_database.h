@@ -123,7 +123,9 @@ class ObjectDatabase {
  private:
   ObjectEntry& entryFor(int id, const std::string& name);
   static void buildIndex(ObjectEntry& entry);
-  /// SIFT of `gray` inside `mask` at kDatabaseScales, keypoints in full-size pixels.
+  /// SIFT of `gray` inside `mask` at each of `scales` for each of `tilts`, keypoints in
+  /// full-size pixels (a tilted copy's keypoints mapped back: the matcher then takes the copies
+  /// of a spot for one spot, not rivals).
   static void extractFeatures(const cv::Mat& gray, const cv::Mat& mask, ObjectView& view,
                               std::span<const double> scales = kDatabaseScales,
                               std::span<const Tilt> tilts = kNoTilt);
