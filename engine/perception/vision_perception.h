@@ -47,8 +47,8 @@ struct VisionPerceptionSettings {
   FingersInGraspAreaParams fingers;
   /// Run skin colour beside the wrist model on carried objects (its mask also shows fingers).
   bool skin_cross_check = true;
-  /// Consecutive surface hits that must agree before one is reported (surface detection is
-  /// right in ~45 % of single views, its wrong reports scattered: docs/vision.md).
+  /// Consecutive surface hits that must agree before one is reported (a single view's lock is
+  /// right in 85–96 % of views, and its rare wrong reports scatter: docs/vision.md).
   int surface_confirm_frames = 3;
   /// ...agree = their world positions lie within this of the previous hit's.
   double surface_agree_m = 0.02;
