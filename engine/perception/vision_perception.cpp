@@ -448,9 +448,10 @@ std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(
       height_m = v.height_m;
   if (!height_m)
     return std::nullopt;
-  // The pads' centre Grip_height / 2 + 5 mm below the top, where the engine's held-object
-  // geometry (phase_geometry.h) and the simulator's grasp centre have it: the detector's point
-  // is the matched face's centre, at mid-height on a side (or a label), on the top for a top.
+  // The pads' centre Grip_height / 2 + 5 mm (2.5 cm) below the top, within 5 mm of where the
+  // engine's held-object geometry (phase_geometry.h) and the simulator's grasp centre take it
+  // (3 cm): the detector's point is the matched face's centre, at mid-height on a side (or a
+  // label), on the top for a top.
   const double grip_below_top_m = settings_.wrist.gripper.grip_height_m / 2 + 0.005;
   const double rise_m =
       d.face == "top" ? -grip_below_top_m : std::max(0.0, *height_m / 2 - grip_below_top_m);

@@ -160,11 +160,11 @@ class VisionPerception : public Perception {
   /// the masks' reach against).
   void excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame,
                        bool with_masks = true);
-  /// A detector's point may be the target: in front of the camera and, when the target is
-  /// expected somewhere, within expected_gate_m of it. Otherwise says why in `why`.
   /// Where the pads go on a surface object (camera frame): nothing without its height.
   std::optional<Eigen::Vector3d> surfaceGraspCentre(const vision::SurfaceDetection& d,
                                                     const CameraFrame& frame) const;
+  /// A detector's point may be the target: in front of the camera and, when the target is
+  /// expected somewhere, within expected_gate_m of it. Otherwise says why in `why`.
   bool admissible(const Eigen::Vector3d& p_camera,
                   const std::optional<Eigen::Vector3d>& p_world_expected, const char* what,
                   std::string& why) const;
