@@ -126,7 +126,8 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
     throw std::invalid_argument("--perception vision: this build has no vision perception");
 #endif
   } else {
-    p.perception = std::make_unique<sim::TruthPerception>(*p.world, p.world->seed() ^ 0x7a07ULL);
+    p.perception =
+        std::make_unique<sim::TruthPerception>(*p.world, *p.link, p.world->seed() ^ 0x7a07ULL);
   }
   control::ArmModel model =
       control::loadArmModel(o.arm_model.empty() ? control::defaultArmModelPath() : o.arm_model);
@@ -216,11 +217,14 @@ bool EpisodeRun::step() {
   const std::string phase = p.engine->phaseName();
   // At every close (a retry closes again): the last one is the grasp that held.
   if (phase == "close" && p.last_phase != "close") {
-    // Truth: where the pads' centre is against where a centred grip goes.
+    // Truth: where the pads' centre is against where a centred grip goes, raised as much as
+    // the engine chose to raise it after a blocked approach (the free band above a hand: the
+    // grasp it aimed for, as 004's hand-to-target distance is to the target it servoed on).
     const sim::SimObject& object = world.taskObject();
     const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
     const Eigen::Vector3d approach = T_tcp.linear().col(2);
-    const Eigen::Vector3d grasp = sim::trueGraspCentre(object, approach) + approach * 0.02;
+    const Eigen::Vector3d grasp = sim::trueGraspCentre(object, approach) + approach * 0.02 +
+                                  Eigen::Vector3d::UnitZ() * p.engine->telemetry().grasp_raise_m;
     p.result.final_error_m = (T_tcp.translation() - grasp).norm();
     if (getenv("HANDOVER_DEBUG_GRASP")) {
       const Eigen::Vector3d e = T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
@@ -313,6 +317,7 @@ QJsonObject outcomeJson(const EpisodeResult& r) {
   o["phase_durations"] = phases;
   o["final_error_m"] = r.final_error_m ? QJsonValue(*r.final_error_m) : QJsonValue();
   o["engine_grasp_error_m"] = e.grasp_error_m ? QJsonValue(*e.grasp_error_m) : QJsonValue();
+  o["grasp_raise_m"] = e.grasp_raise_m;
   o["max_wrist_force_n"] = e.max_wrist_force_n;
   o["max_human_contact_force_n"] = r.max_human_contact_force_n;
   o["min_body_distance_m"] =

@@ -10,4 +10,4 @@ add_library(handover_perception STATIC
   vision_perception.h
 )
 target_link_libraries(handover_perception PUBLIC handover_vision_wrist handover_vision_skin
-  handover_vision_surface handover_engine)
+  handover_vision_surface handover_vision_tracking handover_engine)

@@ -39,6 +39,11 @@ struct Percept {
   /// centred grip goes. Eq. 5's tracking point is GA's upper-left corner, a contact point, not
   /// a place for the pad centre; the engine servos the tcp here when it is given.
   std::optional<Eigen::Vector3d> p_camera_grasp_centre;
+  /// Nearer than the depth sensor reads (Kinect < 0.4 m) the colour image still shows the
+  /// target: the unit direction from the camera to the grasp centre, camera frame. Given only
+  /// when there is no 3D reading (packet status without a target); the blind approach uses it to
+  /// keep its frozen grasp point on the line of sight (ApproachPhase).
+  std::optional<Eigen::Vector3d> bearing_camera_grasp;
   /// Graspability of the target (000 Eq. 4): unknown when the detector cannot tell.
   std::optional<bool> graspable;
   /// Object's width across the closing direction, m, when measured.

@@ -48,6 +48,7 @@ void VisionPerception::reset() {
   clock_.reset();
   surface_agreeing_ = 0;
   surface_target_id_ = -1;
+  patch_.reset();
   p_world_track_.reset();
   track_cylinders_.clear();
   track_hand_zones_.clear();
@@ -75,7 +76,9 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   arm_axis_.reset();
   p_world_hand_seen_.reset();
   refused_.clear();
+  out_.bearing_camera_grasp.reset();
   if (request.goal != last_goal_) {  // a new target: no confirmation or track carries over
+    patch_.reset();
     surface_agreeing_ = 0;
     p_world_track_.reset();
     track_cylinders_.clear();
@@ -158,6 +161,7 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
       track_arm_stamp_s_ = frame.stamp_s;
     }
   }
+  colourSighting(request, frame);
   // Without a target in a hand (nothing requested, or an object on the table) no detector's
   // masks exclude the person's arms: they are told from the body by their thinness. Measured
   // in natural-receiver: from the table view the receiver's forearm, held forward beside the
@@ -165,6 +169,25 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   if (has_depth)
     bodyCheck(frame, in_hand ? expected_ : request.p_world_expected, /*drop_thin=*/!in_hand);
   return out_;
+}
+
+void VisionPerception::colourSighting(const Request& request, const CameraFrame& frame) {
+  if (request.goal != Goal::CarriedObject)
+    return;
+  if (vision::hasTarget(out_.packet.status)) {
+    if (out_.p_camera_grasp_centre &&
+        patch_.anchor(frame.bgr, depth_, frame.intrinsics, *out_.p_camera_grasp_centre))
+      patch_stamp_s_ = frame.stamp_s;
+    return;
+  }
+  if (!request.p_world_expected || !patch_.anchored() ||
+      frame.stamp_s - patch_stamp_s_ > settings_.colour_track_memory_s)
+    return;
+  const Eigen::Vector3d p_camera = frame.T_world_camera.inverse() * *request.p_world_expected;
+  if (p_camera.z() > settings_.colour_track_below_m)
+    return;
+  if (const auto seen = patch_.track(frame.bgr, frame.intrinsics, p_camera))
+    out_.bearing_camera_grasp = seen->bearing_camera;
 }
 
 void VisionPerception::setTarget(const Eigen::Vector3d& p_camera, VisionStatus status,

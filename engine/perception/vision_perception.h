@@ -34,6 +34,7 @@
 #include "engine/vision/surface/object_database.h"
 #include "engine/vision/surface/resource_dir.h"
 #include "engine/vision/surface/surface_object_detector.h"
+#include "engine/vision/tracking/patch_tracker.h"
 #include "engine/vision/wrist/wrist_model_detector.h"
 
 namespace handover::perception {
@@ -99,6 +100,13 @@ struct VisionPerceptionSettings {
   double forearm_exclude_behind_wrist_m = 0.04;
   /// The forearm's direction is fitted to its cross-sections when they span this much of it.
   double forearm_fit_min_span_m = 0.06;
+  /// Below the depth sensor's range a held object's grasp centre is followed in colour
+  /// (Percept::bearing_camera_grasp): its patch from the last frame with a 3D reading, found
+  /// again about the engine's expected point when that lies nearer than `colour_track_below_m`
+  /// (the wrist model's range and a margin) and the patch is at most `colour_track_memory_s` old.
+  vision::PatchTrackerParams patch;
+  double colour_track_below_m = 0.45;
+  double colour_track_memory_s = 8.0;
 };
 
 class VisionPerception : public Perception {
@@ -140,6 +148,8 @@ class VisionPerception : public Perception {
  private:
   // Both look for their target about expected_.
   void carriedObject(const CameraFrame& frame);
+  /// The grasp centre in colour when the depth sensor is too near to see it (see settings).
+  void colourSighting(const Request& request, const CameraFrame& frame);
   void loadFreeHand(const CameraFrame& frame);
   void surfaceObject(const Request& request, const CameraFrame& frame);
   /// `drop_thin`: without a target, arms and hands are told from the body by their thinness.
@@ -224,6 +234,8 @@ class VisionPerception : public Perception {
   double track_arm_stamp_s_ = -1e9;
   std::string refused_;  // candidates refused on this frame, and why (for the reason)
   vision::GraspAreaWorkspace grasp_ws_;
+  vision::PatchTracker patch_;
+  double patch_stamp_s_ = -1e9;
   bool exclude_any_ = false;
   const vision::WristDetection* wrist_last_ = nullptr;
 };

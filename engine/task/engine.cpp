@@ -151,6 +151,7 @@ void Engine::endEpisode(double now_s, std::string failure, std::string detail) {
   outcome_.duration_s = now_s - outcome_.started_s;
   outcome_.safety_stops = supervisor_.totalTrips();
   outcome_.grasp_error_m = board_.grasp_error_m;
+  outcome_.grasp_raise_m = board_.grasp_raise_m;
   guard_.stop();
   post(outcome_.success ? EngineEvent::Kind::Status : EngineEvent::Kind::Error, now_s,
        outcome_.success ? "success" : outcome_.failure + ": " + outcome_.detail);
@@ -212,6 +213,12 @@ void Engine::applyPercepts(double now_s) {
         p_world_skeleton_hand = arm.p_world_hand;
     }
     tracker_.update(packet, p.stamp_s, p.T_world_camera, p_world_skeleton_hand);
+    if (p.bearing_camera_grasp && !vision::hasTarget(p.packet.status)) {
+      target_.bearing.stamp_s = p.stamp_s;
+      target_.bearing.p_world_camera = p.T_world_camera.translation();
+      target_.bearing.direction_world =
+          (p.T_world_camera.linear() * *p.bearing_camera_grasp).normalized();
+    }
     if (p.fingers_in_grasp_area && *p.fingers_in_grasp_area)
       fingers_seen_s_ = p.stamp_s;
     if (vision::hasTarget(p.packet.status)) {
@@ -483,6 +490,7 @@ void Engine::command(const PhaseCommand& cmd, const PhaseInputs& in, double now_
   telemetry_.gripper_force_n = state_.gripper_force_n;
   telemetry_.speed_scale = verdict.speed_scale;
   telemetry_.body_distance_m = verdict.body_distance_m;
+  telemetry_.grasp_raise_m = board_.grasp_raise_m;
   telemetry_.vision_status =
       have_percept_ ? last_percept_.packet.status : vision::VisionStatus::Lost;
   if (target_.tracked) {

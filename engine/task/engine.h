@@ -42,6 +42,7 @@ struct EngineTelemetry {
   double speed_scale = 1.0;
   safety::Trip trip = safety::Trip::None;
   double body_distance_m = 0.0;  ///< 0 when no body point is seen.
+  double grasp_raise_m = 0.0;    ///< Blackboard::grasp_raise_m.
 };
 
 struct EngineOutcome {
@@ -53,7 +54,10 @@ struct EngineOutcome {
   double duration_s = 0.0;
   std::vector<std::pair<std::string, double>> phase_durations_s;
   std::optional<double> grasp_error_m;  ///< The engine's own estimate, tcp to target at close.
-  double max_wrist_force_n = 0.0;       ///< Largest tared tool force.
+  /// How much higher than the perceived grasp point the engine grasped, after a blocked
+  /// approach (Blackboard::grasp_raise_m): 0 when it took the point as perceived.
+  double grasp_raise_m = 0.0;
+  double max_wrist_force_n = 0.0;  ///< Largest tared tool force.
   std::optional<double> min_body_distance_m;
   int safety_stops = 0;
   std::vector<std::string> announcements;  ///< English source strings, in order.

@@ -6,6 +6,7 @@
 #include "engine/control/admittance.h"
 #include "engine/control/close_trigger.h"
 #include "engine/control/hand_stability.h"
+#include "engine/control/line_of_sight.h"
 #include "engine/control/servo.h"
 #include "engine/control/step_zones.h"
 #include "engine/control/tap_detector.h"
@@ -58,6 +59,7 @@ struct EngineSettings {
   control::WristForceSettings wrist_force;
   control::AdmittanceSettings admittance;
   control::CloseTriggerSettings close;
+  control::LineOfSightSettings line_of_sight;  ///< The approach below the depth sensor's range.
   control::TapDetectorSettings tap;
   vision::TargetTrackerParams tracker;
   safety::SafetySettings safety;
@@ -99,8 +101,9 @@ struct EngineSettings {
   /// separation monitor scales the speed to a quarter.
   double approach_gain_1_s = 6.0;
   /// The approach ends this close to its goal (by the engine's model); 004 §VI-A stops at
-  /// 5 mm, we go on to 1.5 mm because the model's own error adds to it one to one.
-  double arrive_tolerance_m = 0.0015;
+  /// 5 mm, we go on to 0.5 mm because the model's own error adds to it one to one (the last mm
+  /// costs ~0.2 s at the approach gain).
+  double arrive_tolerance_m = 0.0005;
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
   /// To-human: the pull the human must apply before the robot lets go (000 §3E "desired force").
   double release_pull_n = 6.0;

@@ -32,6 +32,13 @@ struct TargetView {
   std::optional<bool> graspable;
   std::optional<double> object_width_m;
   bool fingers_in_grasp_area = false;  ///< Seen in any of the recent percepts (latched a while).
+  /// The newest colour-only sighting (Percept::bearing_camera_grasp) as a line of sight in
+  /// world, through the engine's camera pose at exposure; stamp < 0 before the first.
+  struct Bearing {
+    double stamp_s = -1.0;
+    Eigen::Vector3d p_world_camera = Eigen::Vector3d::Zero();
+    Eigen::Vector3d direction_world = Eigen::Vector3d::UnitZ();
+  } bearing;
   /// The body tracker's hand nearest the target, low-pass filtered (τ 0.3 s: its joints jitter
   /// by centimetres per frame); empty without a tracked user.
   std::optional<Eigen::Vector3d> p_world_skeleton_hand;

@@ -154,6 +154,9 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
 
 void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   ctx.board.p_world_grasp = in.target->p_world_mean;
+  line_of_sight_ = control::LineOfSightFilter(ctx.settings.line_of_sight);
+  line_of_sight_.reset(ctx.board.p_world_grasp);
+  last_bearing_s_ = in.target->stamp_s;
   trigger_ = control::CloseTrigger(ctx.settings.close);
   p_world_skeleton_start_ = in.target->p_world_skeleton_hand;
   backing_off_ = false;
@@ -183,8 +186,17 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   }
   // While the camera still sees the target (beyond its minimum range) a slow drift is followed;
   // not onto a palm, which the held object hides once the tool is level with or above it.
-  if (target.seen && !to_palm_)
+  // Nearer, the colour image still gives lines of sight: the grasp point follows them across
+  // (control::LineOfSightFilter), correcting the arm model's drift since the last depth reading.
+  if (target.seen && !to_palm_) {
     ctx.board.p_world_grasp = target.p_world_mean;
+    line_of_sight_.reset(ctx.board.p_world_grasp);
+    last_bearing_s_ = target.stamp_s;
+  } else if (!to_palm_ && target.bearing.stamp_s > last_bearing_s_) {
+    last_bearing_s_ = target.bearing.stamp_s;
+    if (line_of_sight_.add(target.bearing.p_world_camera, target.bearing.direction_world))
+      ctx.board.p_world_grasp = line_of_sight_.estimate();
+  }
   // Blind below the Kinect's range, the body tracker still sees the hand: if it moved, the
   // grasp point is stale — track it again instead of closing on air.
   if (p_world_skeleton_start_) {

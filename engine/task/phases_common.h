@@ -4,6 +4,7 @@
 
 #include "engine/control/close_trigger.h"
 #include "engine/control/hand_stability.h"
+#include "engine/control/line_of_sight.h"
 #include "engine/task/phase.h"
 #include "engine/task/phase_geometry.h"
 
@@ -117,6 +118,10 @@ class ApproachPhase : public Phase {
   /// the target again) before tracking it once more for a raised grasp.
   bool backing_off_ = false;
   Eigen::Isometry3d T_world_back_ = Eigen::Isometry3d::Identity();
+  /// Below the depth sensor's range: the grasp point from the colour image's lines of sight,
+  /// anchored at the last 3D sighting; the newest line used.
+  control::LineOfSightFilter line_of_sight_;
+  double last_bearing_s_ = -1.0;
 };
 
 /// Closes on the object and checks that something is held (003 §IV-C: a fist is a failure).

@@ -104,6 +104,12 @@ bool SimRobotLink::readFrame(CameraFrame& frame) {
   return true;
 }
 
+std::optional<Eigen::Isometry3d> SimRobotLink::trueCameraPose(double stamp_s) const {
+  if (delivered_.stamp_s != stamp_s)
+    return std::nullopt;
+  return delivered_.T_world_camera;
+}
+
 std::optional<Skeleton> SimRobotLink::readSkeleton() {
   if (dropped() || !skeleton_)
     return std::nullopt;

@@ -45,6 +45,11 @@ class SimRobotLink final : public RobotLink {
   void protectiveStop() override;
   std::string describe() const override;
 
+  /// The true camera pose at the exposure of the frame delivered last, if `stamp_s` is its
+  /// stamp. The engine replaces a frame's pose by its own model's; truth perception measures
+  /// in the camera the simulator really had, as a real sensor would.
+  std::optional<Eigen::Isometry3d> trueCameraPose(double stamp_s) const;
+
   SimWorld& world() { return world_; }
   const SimLinkOptions& options() const { return options_; }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
+#include <string>
 
 namespace handover::sim {
 namespace {
@@ -35,8 +37,9 @@ bool graspableBox(const ObjectSpec& spec) {
 
 }  // namespace
 
-TruthPerception::TruthPerception(const SimWorld& world, std::uint64_t seed, const TruthNoise& noise)
-    : world_(world), noise_(noise), seed_(seed), rng_(seed) {}
+TruthPerception::TruthPerception(const SimWorld& world, const SimRobotLink& link,
+                                 std::uint64_t seed, const TruthNoise& noise)
+    : world_(world), link_(link), noise_(noise), seed_(seed), rng_(seed) {}
 
 void TruthPerception::reset() {
   rng_.seed(seed_);
@@ -48,12 +51,26 @@ Eigen::Vector3d TruthPerception::noise(double sd) {
   return Eigen::Vector3d(normal_(rng_), normal_(rng_), normal_(rng_)) * sd;
 }
 
-bool TruthPerception::visible(const Eigen::Isometry3d& T_world_camera, const CameraIntrinsics& K,
-                              const Eigen::Vector3d& p_world) const {
-  const Eigen::Vector3d p = T_world_camera.inverse() * p_world;
-  if (p.z() < noise_.min_range_m)
-    return false;
-  return K.contains(K.project(p));
+Eigen::Vector3d TruthPerception::measure(const Eigen::Vector3d& p_world, double sd) {
+  return T_world_camera_true_.inverse() * (p_world + noise(sd));
+}
+
+TruthPerception::Sight TruthPerception::sight(const CameraIntrinsics& K,
+                                              const Eigen::Vector3d& p_world) const {
+  const Eigen::Vector3d p = T_world_camera_true_.inverse() * p_world;
+  if (p.z() < noise_.colour_min_range_m || !K.contains(K.project(p)))
+    return Sight::None;
+  return p.z() < noise_.min_range_m ? Sight::ColourOnly : Sight::Depth;
+}
+
+void TruthPerception::colourSighting(const Eigen::Vector3d& p_world) {
+  const Eigen::Vector3d p = T_world_camera_true_.inverse() * p_world;
+  const Eigen::Vector3d d = p.normalized();
+  // Small-angle noise across the line of sight.
+  const Eigen::Vector3d a = d.unitOrthogonal();
+  const Eigen::Vector3d b = d.cross(a);
+  out_.bearing_camera_grasp =
+      (d + (a * normal_(rng_) + b * normal_(rng_)) * noise_.bearing_sd_rad).normalized();
 }
 
 bool TruthPerception::handHidden() const {
@@ -66,6 +83,11 @@ bool TruthPerception::handHidden() const {
 
 const perception::Percept& TruthPerception::perceive(const perception::Request& request,
                                                      const CameraFrame& frame) {
+  const std::optional<Eigen::Isometry3d> T_true = link_.trueCameraPose(frame.stamp_s);
+  if (!T_true)
+    throw std::logic_error("truth perception: the frame stamped " + std::to_string(frame.stamp_s) +
+                           " s is not the link's last delivered frame");
+  T_world_camera_true_ = *T_true;
   const double time_dif = last_stamp_s_ ? frame.stamp_s - *last_stamp_s_ : 0.0;
   last_stamp_s_ = frame.stamp_s;
   out_ = {};
@@ -108,18 +130,21 @@ void TruthPerception::perceiveObject(const SimObject& object, const CameraFrame&
   // axis is parallel to it) for a held object, radially from the base for one on the table.
   const Eigen::Vector3d approach = on_surface
                                        ? Eigen::Vector3d(object.T_world_object().translation())
-                                       : Eigen::Vector3d(frame.T_world_camera.linear().col(2));
+                                       : Eigen::Vector3d(T_world_camera_true_.linear().col(2));
   const Eigen::Vector3d p_world = trueGraspCentre(object, approach);
   if (!on_surface && handHidden()) {
     out_.reason = "the hand is behind the body";
     return;
   }
-  if (!visible(frame.T_world_camera, frame.intrinsics, p_world)) {
+  const Sight seen = sight(frame.intrinsics, p_world);
+  // As vision's patch tracker: a held object only (VisionPerception::colourSighting).
+  if (seen == Sight::ColourOnly && !on_surface)
+    colourSighting(p_world);
+  if (seen != Sight::Depth) {
     out_.reason = "the object is outside the camera's view or range";
     return;
   }
-  const Eigen::Vector3d p_camera =
-      frame.T_world_camera.inverse() * (p_world + noise(noise_.point_sd_m));
+  const Eigen::Vector3d p_camera = measure(p_world, noise_.point_sd_m);
   out_.packet.p_camera_target = p_camera;
   out_.packet.status =
       on_surface ? vision::VisionStatus::ObjectOnSurface : vision::VisionStatus::ObjectSegmented;
@@ -136,12 +161,11 @@ void TruthPerception::perceiveHand(const CameraFrame& frame) {
     return;
   }
   const Eigen::Vector3d p_world = world_.human().T_world_palm().translation();
-  if (!visible(frame.T_world_camera, frame.intrinsics, p_world)) {
+  if (!visible(frame.intrinsics, p_world)) {
     out_.reason = "the hand is outside the camera's view or range";
     return;
   }
-  out_.packet.p_camera_target =
-      frame.T_world_camera.inverse() * (p_world + noise(noise_.point_sd_m));
+  out_.packet.p_camera_target = measure(p_world, noise_.point_sd_m);
   out_.packet.status = vision::VisionStatus::HandOnly;
   out_.p_camera_grasp_centre = out_.packet.p_camera_target;
 }
@@ -153,15 +177,16 @@ void TruthPerception::perceiveBody(const CameraFrame& frame) {
   const Eigen::Vector3d forward = human.T_world_human().linear().col(0);
   const std::array<Eigen::Vector3d, 2> points{human.T_world_torso().translation() + forward * 0.12,
                                               human.T_world_head().translation() + forward * 0.09};
-  const Eigen::Vector3d p_camera_origin = frame.T_world_camera.translation();
+  const Eigen::Vector3d p_camera_origin = T_world_camera_true_.translation();
   double best = 1e9;
   for (const auto& p : points) {
-    if (!visible(frame.T_world_camera, frame.intrinsics, p))
+    if (!visible(frame.intrinsics, p))
       continue;
     const double d = (p - p_camera_origin).norm();
     if (d < best) {
       best = d;
-      out_.p_world_nearest_body = p + noise(noise_.body_sd_m);
+      // Seen in the true camera, placed in the world through the engine's pose (as vision's).
+      out_.p_world_nearest_body = frame.T_world_camera * measure(p, noise_.body_sd_m);
     }
   }
 }

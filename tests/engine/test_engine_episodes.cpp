@@ -4,8 +4,10 @@
 
 #include <QJsonDocument>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "runner/episode.h"
 #include "sim/link/truth_perception.h"
@@ -26,12 +28,14 @@ struct GraspTruth {
   bool settled = false;  ///< after_close is set: that close ended (held, or a fist retried).
 };
 
-Eigen::Vector3d graspErrorInTool(const sim::SimWorld& world) {
+Eigen::Vector3d graspErrorInTool(const sim::SimWorld& world, const task::Engine& engine) {
   const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
   const Eigen::Vector3d approach = T_tcp.linear().col(2);
-  // As runner/episode.cpp: the pads' centre 2 cm past the near face, in the pads' band.
-  const Eigen::Vector3d grasp =
-      sim::trueGraspCentre(world.taskObject(), approach) + approach * 0.02;
+  // As runner/episode.cpp: the pads' centre 2 cm past the near face, in the pads' band, raised
+  // as the engine raised its grasp after a blocked approach.
+  const Eigen::Vector3d grasp = sim::trueGraspCentre(world.taskObject(), approach) +
+                                approach * 0.02 +
+                                Eigen::Vector3d::UnitZ() * engine.telemetry().grasp_raise_m;
   return T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
 }
 
@@ -46,12 +50,12 @@ runner::EpisodeResult run(const QString& scenario, runner::PerceptionMode mode, 
     const std::string phase = episode.engine().phaseName();
     // At every close (a retry closes again): the last pair is the grasp that held.
     if (phase == "close" && last != "close") {
-      grasp.at_close = graspErrorInTool(episode.world());
+      grasp.at_close = graspErrorInTool(episode.world(), episode.engine());
       grasp.closed = true;
       grasp.settled = false;
     }
     if (last == "close" && phase != "close") {
-      grasp.after_close = graspErrorInTool(episode.world());
+      grasp.after_close = graspErrorInTool(episode.world(), episode.engine());
       grasp.settled = true;
     }
     last = phase;
@@ -74,6 +78,11 @@ class TestEngineEpisodes : public QObject {
  private slots:
   void catalogue_data();
   void catalogue();
+  void cleanupTestCase();
+
+ private:
+  std::vector<double> final_errors_m_;  ///< Of the successful episodes, truth perception.
+  int rows_ = 0;
 };
 
 void TestEngineEpisodes::catalogue_data() {
@@ -101,6 +110,7 @@ void TestEngineEpisodes::catalogue_data() {
 void TestEngineEpisodes::catalogue() {
   QFETCH(QString, scenario);
   QFETCH(int, mode);
+  ++rows_;
   GraspTruth grasp;
   const runner::EpisodeResult r = run(scenario, runner::PerceptionMode(mode), grasp);
   qInfo().noquote() << describe(r);
@@ -114,12 +124,16 @@ void TestEngineEpisodes::catalogue() {
   QVERIFY2(r.max_human_contact_force_n < kHumanForceLimitN, describe(r).constData());
   if (r.engine.success) {
     QVERIFY(r.final_error_m.has_value());
-    // Truth: ~5–12 mm (the model's error over the blind last 0.3 m), up to ~19 mm where a
-    // blocked approach raised the grasp 16 mm above the perceived point (sudden-jump,
-    // cold-light: the short cups' free band above the hand). Vision adds the wrist
-    // model's grasp-point error (natural-giver: 25 mm). Both above 004's 5 mm: docs/engine.md.
-    const double bound = mode == int(runner::PerceptionMode::Vision) ? 0.035 : 0.02;
+    // Truth: 2–10 mm (what the colour-only lines of sight leave of the arm model's drift over
+    // the approach; the table picks' contact search puts one pad against the object, 8–9 mm
+    // off centre until the fingers close). Vision adds the wrist model's grasp-point error:
+    // natural-giver 17 mm, dark-giver 48 mm (its point 4.8 cm low in the dark; the blocked
+    // approach's 1.6 cm raise is the engine's aim, so the error is measured against the raised
+    // centre). The median over the catalogue is checked in cleanupTestCase.
+    const double bound = mode == int(runner::PerceptionMode::Vision) ? 0.05 : 0.015;
     QVERIFY2(*r.final_error_m < bound, describe(r).constData());
+    if (mode == int(runner::PerceptionMode::Truth))
+      final_errors_m_.push_back(*r.final_error_m);
     QVERIFY2(!r.object_dropped, describe(r).constData());
     QCOMPARE(QString::fromStdString(r.object_with),
              QString(r.task == "to-human" ? "human" : "place"));
@@ -139,6 +153,19 @@ void TestEngineEpisodes::catalogue() {
     if (r.task == "from-human")
       QCOMPARE(QString::fromStdString(r.object_with), QString("human"));
   }
+}
+
+void TestEngineEpisodes::cleanupTestCase() {
+  // The whole truth catalogue: 004's 5 mm as the median final error of its successful grasps.
+  if (final_errors_m_.empty() || rows_ < 19)
+    return;  // a subset (HANDOVER_EPISODES) or the vision run
+  std::vector<double> e = final_errors_m_;
+  std::sort(e.begin(), e.end());
+  const double median =
+      e.size() % 2 ? e[e.size() / 2] : 0.5 * (e[e.size() / 2 - 1] + e[e.size() / 2]);
+  qInfo("final error at the grasp, %zu successful truth episodes: median %.1f mm (%.1f–%.1f)",
+        e.size(), median * 1e3, e.front() * 1e3, e.back() * 1e3);
+  QVERIFY2(median <= 0.005, QByteArray::number(median * 1e3) + " mm");
 }
 
 QTEST_GUILESS_MAIN(TestEngineEpisodes)

@@ -16,3 +16,6 @@ handover_add_test(test_perception_expected SOURCES test_perception_expected.cpp
 # The causes of the vision episodes that ended wrong (docs/engine.md), against the truth.
 handover_add_test(test_perception_causes SOURCES test_perception_causes.cpp
   LIBS perception_fixture LABELS quick)
+# Below the Kinect's depth range: the held object's grasp centre followed in colour.
+handover_add_test(test_colour_sighting SOURCES test_colour_sighting.cpp
+  LIBS perception_fixture handover_sim_link LABELS quick)
