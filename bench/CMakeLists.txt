@@ -14,6 +14,10 @@ foreach(part surface skin wrist pointing herb tracking)
   endif()
 endforeach()
 
+if(TARGET bench_vision_tracking)
+  target_link_libraries(bench_vision_tracking PRIVATE handover_sim_link)
+endif()
+
 # Engine: one control step, and whole episodes (real-time factor per perception mode).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_control_step.cpp)
   add_executable(bench_control_step bench_control_step.cpp)

@@ -175,7 +175,14 @@ void VisionPerception::colourSighting(const Request& request, const CameraFrame&
   if (request.goal != Goal::CarriedObject)
     return;
   if (vision::hasTarget(out_.packet.status)) {
-    if (out_.p_camera_grasp_centre &&
+    // Re-anchored only on a reading near the point the engine aims at (the mean of its recent
+    // sightings): a single reading is ~1 cm off in vision, and the lines of sight would carry
+    // that frame's error onto the grasp (measured in natural-giver: two fists, then timeout).
+    const bool near_mean =
+        !request.p_world_expected ||
+        (frame.T_world_camera * *out_.p_camera_grasp_centre - *request.p_world_expected).norm() <=
+            settings_.colour_anchor_gate_m;
+    if (out_.p_camera_grasp_centre && near_mean &&
         patch_.anchor(frame.bgr, depth_, frame.intrinsics, *out_.p_camera_grasp_centre))
       patch_stamp_s_ = frame.stamp_s;
     return;

@@ -107,6 +107,8 @@ struct VisionPerceptionSettings {
   vision::PatchTrackerParams patch;
   double colour_track_below_m = 0.45;
   double colour_track_memory_s = 8.0;
+  /// The patch is cut only about a reading within this of the engine's expected point.
+  double colour_anchor_gate_m = 0.006;
 };
 
 class VisionPerception : public Perception {

@@ -102,7 +102,7 @@ struct EngineSettings {
   double approach_gain_1_s = 6.0;
   /// The approach ends this close to its goal (by the engine's model); 004 §VI-A stops at
   /// 5 mm, we go on to 0.5 mm because the model's own error adds to it one to one (the last mm
-  /// costs ~0.2 s at the approach gain).
+  /// costs ~0.2 s at the approach gain; the stationary trigger often closes first, at ~0.9 mm).
   double arrive_tolerance_m = 0.0005;
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
   /// To-human: the pull the human must apply before the robot lets go (000 §3E "desired force").

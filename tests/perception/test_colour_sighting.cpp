@@ -89,11 +89,37 @@ class TestColourSighting : public QObject {
       return;
     }
     QVERIFY(e.anchored);
-    // Measured: 21–25 of 25 views, mean 0.4–2.5 mm, max 0.7–5.9 mm across the line, where the
+    // Measured: 24–25 of 25 views, mean 0.9–1.9 mm, max 2.6–4.4 mm across the line, where the
     // arm model's drift to be corrected is ~5–10 mm (docs/engine.md).
     QVERIFY2(e.tracked >= 0.8 * e.views, "the patch was lost");
     QVERIFY(e.across_mm.mean < 3.0);
     QVERIFY(e.across_mm.max < 8.0);
+  }
+
+  void unusableInputIsRefused() {
+    vision::PatchTracker tracker;
+    const CameraIntrinsics K;
+    const Eigen::Vector3d ahead(0.0, 0.0, 0.42);
+    QVERIFY(!tracker.track(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(90)), K, ahead));
+    // No image, wrong types, a point behind the camera or at the border, no contrast.
+    cv::Mat bgr(480, 640, CV_8UC3, cv::Scalar::all(90));
+    cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(255));
+    const cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.42));
+    QVERIFY(!tracker.anchor(cv::Mat(), depth, K, ahead));
+    QVERIFY(!tracker.anchor(bgr, cv::Mat(480, 640, CV_16UC1, cv::Scalar(420)), K, ahead));
+    QVERIFY(!tracker.anchor(bgr, depth, K, Eigen::Vector3d(0.0, 0.0, -0.42)));
+    QVERIFY(!tracker.anchor(bgr, depth, K, K.backproject(10.0, 240.0, 0.42)));
+    QVERIFY(!tracker.anchor(cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(90)), depth, K, ahead));
+    // Nothing at the point's depth (all behind it): nothing to match.
+    QVERIFY(!tracker.anchor(bgr, cv::Mat(480, 640, CV_32FC1, cv::Scalar(0.9)), K, ahead));
+    QVERIFY(!tracker.anchored());
+    // A textured patch anchors, and is found again where it is.
+    QVERIFY(tracker.anchor(bgr, depth, K, ahead));
+    const auto s = tracker.track(bgr, K, ahead + Eigen::Vector3d(0.003, 0.0, 0.0));
+    QVERIFY(s);
+    QVERIFY((s->bearing_camera - ahead.normalized()).norm() < 0.002);
+    // Grown past max_scale (the camera 3.5 times nearer): not trusted.
+    QVERIFY(!tracker.track(bgr, K, ahead / 3.5));
   }
 };
 

@@ -51,48 +51,54 @@ std::optional<PatchSighting> PatchTracker::track(const cv::Mat& bgr, const Camer
   const double scale_predicted = z_anchor_m_ / p_camera_predicted.z();
   if (scale_predicted > params_.max_scale || scale_predicted < 1.0 / params_.max_scale)
     return std::nullopt;
-  const Eigen::Vector2d uv_predicted = K.project(p_camera_predicted);
-  const cv::Rect image(0, 0, bgr.cols, bgr.rows);
+  const Eigen::Vector2d uv = K.project(p_camera_predicted);
+  // Matched at the anchor's resolution: the grown patch, upsampled, has no more detail than the
+  // patch itself, and the image shrunk to it costs a few per cent of the full-size match.
+  const double k = 1.0 / std::max(1.0, scale_predicted);
+  const double s_max = scale_predicted * params_.scale_steps.back();
+  const double half_w =
+      std::max(point_in_patch_.x, patch_.cols - point_in_patch_.x) * s_max + params_.search_px;
+  const double half_h =
+      std::max(point_in_patch_.y, patch_.rows - point_in_patch_.y) * s_max + params_.search_px;
+  const cv::Rect region = cv::Rect(static_cast<int>(std::lround(uv.x() - half_w)),
+                                   static_cast<int>(std::lround(uv.y() - half_h)),
+                                   static_cast<int>(std::lround(2 * half_w)),
+                                   static_cast<int>(std::lround(2 * half_h))) &
+                          cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (region.width < 16 || region.height < 16)
+    return std::nullopt;
+  cv::resize(bgr(region), region_,
+             cv::Size(std::max(1, static_cast<int>(region.width * k)),
+                      std::max(1, static_cast<int>(region.height * k))),
+             0, 0, cv::INTER_AREA);
+  const double kx = static_cast<double>(region_.cols) / region.width;
+  const double ky = static_cast<double>(region_.rows) / region.height;
 
-  struct Best {
-    double score = -2.0;
-    cv::Point2d uv;
-  };
-  std::array<Best, std::tuple_size_v<decltype(params_.scale_steps)>> at_step;
-  int best_step = -1;
-  for (std::size_t i = 0; i < params_.scale_steps.size(); ++i) {
-    const double s = scale_predicted * params_.scale_steps[i];
-    const cv::Size size(static_cast<int>(std::lround(patch_.cols * s)),
-                        static_cast<int>(std::lround(patch_.rows * s)));
-    if (size.width < 8 || size.height < 8)
+  double best_score = -2.0;
+  cv::Point2d best_uv;
+  for (const double step : params_.scale_steps) {
+    const double s = scale_predicted * step;  // patch px → image px
+    // The part of the patch that lands inside the region with the point at the prediction
+    // (near the image border the grown patch reaches past it).
+    const cv::Point2d tl(uv.x() - point_in_patch_.x * s, uv.y() - point_in_patch_.y * s);
+    const int x0 = std::max(0, static_cast<int>(std::ceil((region.x - tl.x) / s)));
+    const int y0 = std::max(0, static_cast<int>(std::ceil((region.y - tl.y) / s)));
+    const int x1 = std::min(patch_.cols, static_cast<int>((region.br().x - tl.x) / s));
+    const int y1 = std::min(patch_.rows, static_cast<int>((region.br().y - tl.y) / s));
+    if (x1 - x0 < 8 || y1 - y0 < 8 ||
+        (x1 - x0) * (y1 - y0) < params_.min_visible_share * patch_.total())
       continue;
-    cv::resize(patch_, scaled_, size, 0, 0, cv::INTER_LINEAR);
-    cv::resize(patch_mask_, scaled_mask_, size, 0, 0, cv::INTER_NEAREST);
-    cv::Point2d offset(point_in_patch_.x * s, point_in_patch_.y * s);
-    // Coming in, the point nears the image border and the grown patch reaches past it: match
-    // the part that stays inside (less the search margin) at the predicted place.
-    const cv::Point tl(static_cast<int>(std::lround(uv_predicted.x() - offset.x)),
-                       static_cast<int>(std::lround(uv_predicted.y() - offset.y)));
-    const cv::Rect inner(params_.search_px, params_.search_px, bgr.cols - 2 * params_.search_px,
-                         bgr.rows - 2 * params_.search_px);
-    const cv::Rect kept = (cv::Rect(tl, size) & inner) - tl;
-    if (kept.area() < params_.min_visible_share * size.area())
+    const cv::Rect kept(x0, y0, x1 - x0, y1 - y0);
+    const cv::Size size(static_cast<int>(std::lround(kept.width * s * kx)),
+                        static_cast<int>(std::lround(kept.height * s * ky)));
+    if (size.width < 8 || size.height < 8 || size.width >= region_.cols ||
+        size.height >= region_.rows)
       continue;
-    const cv::Mat templ = scaled_(kept);
-    const cv::Mat templ_mask = scaled_mask_(kept);
-    if (cv::countNonZero(templ_mask) < params_.min_mask_share * kept.area())
+    cv::resize(patch_(kept), scaled_, size, 0, 0, cv::INTER_AREA);
+    cv::resize(patch_mask_(kept), scaled_mask_, size, 0, 0, cv::INTER_NEAREST);
+    if (cv::countNonZero(scaled_mask_) < params_.min_mask_share * size.area())
       continue;
-    offset -= cv::Point2d(kept.x, kept.y);
-    const cv::Size size_kept = kept.size();
-    // Top-left corners within ±search of the predicted one, the whole patch inside the image.
-    const int x0 = static_cast<int>(std::lround(uv_predicted.x() - offset.x)) - params_.search_px;
-    const int y0 = static_cast<int>(std::lround(uv_predicted.y() - offset.y)) - params_.search_px;
-    const cv::Rect region = cv::Rect(x0, y0, size_kept.width + 2 * params_.search_px,
-                                     size_kept.height + 2 * params_.search_px) &
-                            image;
-    if (region.width < size_kept.width + 2 || region.height < size_kept.height + 2)
-      continue;
-    cv::matchTemplate(bgr(region), templ, scores_, cv::TM_CCOEFF_NORMED, templ_mask);
+    cv::matchTemplate(region_, scaled_, scores_, cv::TM_CCOEFF_NORMED, scaled_mask_);
     cv::patchNaNs(scores_, -1.0);  // a uniform window has no correlation
     double max_score = 0.0;
     cv::Point loc;
@@ -104,19 +110,21 @@ std::optional<PatchSighting> PatchTracker::track(const cv::Mat& bgr, const Camer
     if (loc.y > 0 && loc.y + 1 < scores_.rows)
       dy = parabolaPeak(scores_.at<float>(loc.y - 1, loc.x), scores_.at<float>(loc.y, loc.x),
                         scores_.at<float>(loc.y + 1, loc.x));
-    at_step[i].score = max_score;
-    at_step[i].uv = cv::Point2d(region.x + loc.x + dx + offset.x, region.y + loc.y + dy + offset.y);
-    if (best_step < 0 || max_score > at_step[static_cast<std::size_t>(best_step)].score)
-      best_step = static_cast<int>(i);
+    const cv::Point2d found(region.x + (loc.x + dx) / kx + (point_in_patch_.x - kept.x) * s,
+                            region.y + (loc.y + dy) / ky + (point_in_patch_.y - kept.y) * s);
+    // Within the search radius of the prediction, else it is something else that looks alike.
+    if (std::hypot(found.x - uv.x(), found.y - uv.y()) > params_.search_px)
+      continue;
+    if (max_score > best_score) {
+      best_score = max_score;
+      best_uv = found;
+    }
   }
-  if (best_step < 0)
-    return std::nullopt;
-  const auto b = static_cast<std::size_t>(best_step);
-  if (at_step[b].score < params_.min_score)
+  if (best_score < params_.min_score)
     return std::nullopt;
   PatchSighting out;
-  out.bearing_camera = K.backproject(at_step[b].uv.x, at_step[b].uv.y, 1.0).normalized();
-  out.score = at_step[b].score;
+  out.bearing_camera = K.backproject(best_uv.x, best_uv.y, 1.0).normalized();
+  out.score = best_score;
   return out;
 }
 

@@ -7,9 +7,12 @@
 // 0.3 m, so it only helps the match. 001 localises by colour in the image likewise (Eq. 1–3).
 //
 // Colour, not grey: a held object's face and the shirt behind it can have the same brightness
-// (the purple box on a blue shirt differs by ~8 grey levels). Matching is normalised cross-
-// correlation (cv::TM_CCOEFF_NORMED) over a few scales about the predicted one, refined to sub-
-// pixel and sub-step by parabolas through the neighbouring scores.
+// (the purple box on a blue shirt differs by ~8 grey levels). Matching is masked normalised
+// cross-correlation (cv::TM_CCOEFF_NORMED) over three scales about the predicted one, refined
+// to sub-pixel by a parabola through the neighbouring scores. It runs at the patch's own
+// resolution — the grown patch, upsampled, has no more detail than the patch — with the search
+// region shrunk to it: 4–10 ms a frame where full resolution took 32–51 ms
+// (bench_vision_tracking).
 
 #include <array>
 #include <opencv2/core.hpp>
@@ -22,15 +25,18 @@ namespace handover::vision {
 
 struct PatchTrackerParams {
   /// Half the patch's side at the anchor frame: at 0.42 m, 40 px is 3.2 cm, most of a held
-  /// object's face with its edges (a uniform face alone has nothing to match).
+  /// object's face with its edges (a uniform face alone has nothing to match; 28 px left the
+  /// purple box's face without contrast).
   int half_px = 40;
-  /// Search ± this many pixels about the predicted position (the arm model's drift since the
-  /// anchor is a few mm: ~10 px at 0.3 m).
-  int search_px = 24;
+  /// Found within this many pixels of the predicted position (full resolution), or not at all:
+  /// the engine's prediction already follows the lines of sight, and the arm model's drift
+  /// between two frames is well under a millimetre.
+  int search_px = 12;
   /// Scales tried, relative to the predicted one.
-  std::array<double, 5> scale_steps{0.92, 0.96, 1.0, 1.04, 1.08};
-  /// Below this normalised correlation the patch is not found.
-  double min_score = 0.8;
+  std::array<double, 3> scale_steps{0.95, 1.0, 1.05};
+  /// Below this normalised correlation the patch is not found (matched at the patch's own
+  /// resolution the true place scores 0.70–0.97 on the simulator's approach views).
+  double min_score = 0.7;
   /// A patch with less contrast than this (grey-level standard deviation, per channel at most)
   /// cannot be located.
   double min_contrast = 6.0;
@@ -75,6 +81,7 @@ class PatchTracker {
   cv::Point2d point_in_patch_;  ///< Where the point lies in it, px.
   double z_anchor_m_ = 0.0;
   // Buffers reused frame to frame.
+  cv::Mat region_;  ///< The search region at the patch's resolution.
   cv::Mat scaled_;
   cv::Mat scaled_mask_;
   cv::Mat scores_;
