@@ -178,12 +178,13 @@ void VisionPerception::colourSighting(const Request& request, const CameraFrame&
     // Re-anchored only on a reading near the point the engine aims at (the mean of its recent
     // sightings): a single reading is ~1 cm off in vision, and the lines of sight would carry
     // that frame's error onto the grasp (measured in natural-giver: two fists, then timeout).
-    const bool near_mean =
-        !request.p_world_expected ||
-        (frame.T_world_camera * *out_.p_camera_grasp_centre - *request.p_world_expected).norm() <=
-            settings_.colour_anchor_gate_m;
-    if (out_.p_camera_grasp_centre && near_mean &&
-        patch_.anchor(frame.bgr, depth_, frame.intrinsics, *out_.p_camera_grasp_centre))
+    if (!out_.p_camera_grasp_centre)
+      return;
+    const Eigen::Vector3d& p_camera = *out_.p_camera_grasp_centre;
+    const bool near_mean = !request.p_world_expected ||
+                           (frame.T_world_camera * p_camera - *request.p_world_expected).norm() <=
+                               settings_.colour_anchor_gate_m;
+    if (near_mean && patch_.anchor(frame.bgr, depth_, frame.intrinsics, p_camera))
       patch_stamp_s_ = frame.stamp_s;
     return;
   }
