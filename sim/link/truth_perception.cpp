@@ -137,8 +137,9 @@ void TruthPerception::perceiveObject(const SimObject& object, const CameraFrame&
     return;
   }
   const Sight seen = sight(frame.intrinsics, p_world);
-  // As vision's patch tracker: a held object only (VisionPerception::colourSighting).
-  if (seen == Sight::ColourOnly && !on_surface)
+  // As vision's patch tracker: a held object only (VisionPerception::colourSighting), and not
+  // in the dark.
+  if (seen == Sight::ColourOnly && !on_surface && world_.scenario().lighting != "dark")
     colourSighting(p_world);
   if (seen != Sight::Depth) {
     out_.reason = "the object is outside the camera's view or range";

@@ -24,7 +24,8 @@ struct TruthNoise {
   /// Nearer than min_range_m the colour image still shows a held object: a bearing without
   /// depth, down to 0.15 m, as far as vision::PatchTracker follows it (test_colour_sighting;
   /// the camera's 8 cm beside the tool axis takes the grasp centre out of view at ~0.17 m).
-  /// Unlike vision, in the dark too (truth models no lighting).
+  /// Not in a dark scene: there the tracker finds nothing to match (0 of 25 views even with
+  /// its contrast threshold lowered to 1.5 grey levels).
   double colour_min_range_m = 0.15;
   /// Per axis, of a bearing: vision::PatchTracker's 0.4–2.5 mm across the line at 0.15–0.4 m
   /// (test_colour_sighting), ~1.5 mm at 0.25 m.
