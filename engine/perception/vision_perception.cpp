@@ -472,22 +472,33 @@ std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(
   if (entry == nullptr)
     return std::nullopt;
   std::optional<double> height_m;
+  double radius_m = 0.0;
   if (const auto box = vision::boxSizeOf(*entry))
     height_m = box->z();
-  for (const vision::ObjectView& v : entry->views)
-    if (!height_m && v.radius_m > 0.0 && v.height_m > 0.0)
-      height_m = v.height_m;
+  for (const vision::ObjectView& v : entry->views) {
+    if (v.radius_m > 0.0 && v.height_m > 0.0) {
+      radius_m = v.radius_m;
+      if (!height_m)
+        height_m = v.height_m;
+    }
+  }
   if (!height_m)
     return std::nullopt;
-  // The pads' centre Grip_height / 2 + 5 mm (2.5 cm) below the top, within 5 mm of where the
-  // engine's held-object geometry (phase_geometry.h) and the simulator's grasp centre take it
-  // (3 cm): the detector's point is the matched face's centre, at mid-height on a side (or a
-  // label), on the top for a top.
-  const double grip_below_top_m = settings_.wrist.gripper.grip_height_m / 2 + 0.005;
-  const double rise_m =
-      d.face == "top" ? -grip_below_top_m : std::max(0.0, *height_m / 2 - grip_below_top_m);
-  return d.p_camera_centre +
-         frame.T_world_camera.linear().transpose() * Eigen::Vector3d(0.0, 0.0, rise_m);
+  // The pads' centre vision::kGripBelowTopM below the top: the detector's point is the matched
+  // face's centre, at mid-height on a side (or a label), on the top for a top.
+  const double rise_m = d.face == "top" ? -vision::kGripBelowTopM
+                                        : std::max(0.0, *height_m / 2 - vision::kGripBelowTopM);
+  const Eigen::Matrix3d R_camera_world = frame.T_world_camera.linear().transpose();
+  Eigen::Vector3d p = d.p_camera_centre + R_camera_world * Eigen::Vector3d(0.0, 0.0, rise_m);
+  // A label's point is the cylinder's axis; the pads go in from its near side, which faces
+  // the robot's base (the table pick comes radially, as pickPose does): one radius toward it.
+  if (d.on_axis && radius_m > 0.0) {
+    Eigen::Vector3d radial = frame.T_world_camera * p;
+    radial.z() = 0.0;
+    if (radial.norm() > 1e-6)
+      p -= R_camera_world * (radius_m * radial.normalized());
+  }
+  return p;
 }
 
 void VisionPerception::loadFreeHand(const CameraFrame& frame) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/control/arm_model.h"
+#include "engine/vision/grasp_area.h"
 
 namespace handover::task {
 
@@ -19,7 +20,8 @@ struct HeldObjectOffsets {
   double below_m;
 };
 inline HeldObjectOffsets heldObjectOffsets(const Eigen::Vector3d& size_m) {
-  return {std::max(0.0, 0.5 * size_m.x() - kGraspDepthM), std::max(0.02, size_m.z() - 0.03)};
+  return {std::max(0.0, 0.5 * size_m.x() - kGraspDepthM),
+          std::max(0.02, size_m.z() - vision::kGripBelowTopM)};
 }
 
 inline Eigen::Isometry3d makePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {

@@ -14,6 +14,12 @@
 
 namespace handover::vision {
 
+/// On an object taller than the pads, how far below its top the pads' centre (the tcp) goes:
+/// half the pads' 5 cm length (arm_params.h) and 5 mm, so their upper edge stays 5 mm on it.
+/// One rule for vision's table grasp point, the engine's held-object geometry and the
+/// simulator's true grasp centre.
+inline constexpr double kGripBelowTopM = 0.03;
+
 struct GripperGeometry {
   /// Grip_width of Eq. 4: the widest object the open fingers pass around with clearance.
   double grip_width_m = 0.09;

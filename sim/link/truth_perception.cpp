@@ -18,9 +18,18 @@ Eigen::Vector3d trueGraspCentre(const SimObject& object, const Eigen::Vector3d& 
   approach.normalize();
   const Eigen::Isometry3d T = object.T_world_object();
   const Eigen::Vector3d half = object.spec().halfExtents();
-  double near = 0.0;  // extent of the box along the approach, from its centre
-  for (int i = 0; i < 3; ++i)
-    near += std::abs(approach.dot(T.linear().col(i))) * half(i);
+  // The object's extent along the approach, from its centre.
+  double near = 0.0;
+  if (object.spec().shape == ObjectShape::Cylinder) {
+    // Its round side: the radius across the axis (not the bounding box's corner, which lies
+    // up to 41 % farther out when the cylinder is turned about its axis), plus the caps'.
+    const double along_axis = std::abs(approach.dot(T.linear().col(2)));
+    near =
+        half.x() * std::sqrt(std::max(0.0, 1.0 - along_axis * along_axis)) + half.z() * along_axis;
+  } else {
+    for (int i = 0; i < 3; ++i)
+      near += std::abs(approach.dot(T.linear().col(i))) * half(i);
+  }
   Eigen::Vector3d p = T.translation() - approach * near;
   p.z() += std::max(0.0, half.z() - kGripHeightM / 2 - 0.005);
   return p;
@@ -139,7 +148,7 @@ void TruthPerception::perceiveObject(const SimObject& object, const CameraFrame&
   const Sight seen = sight(frame.intrinsics, p_world);
   // As vision's patch tracker: a held object only (VisionPerception::colourSighting), and not
   // in the dark.
-  if (seen == Sight::ColourOnly && !on_surface && world_.scenario().lighting != "dark")
+  if (seen == Sight::ColourOnly && !on_surface && world_.lighting() != LightingPreset::Dark)
     colourSighting(p_world);
   if (seen != Sight::Depth) {
     out_.reason = "the object is outside the camera's view or range";

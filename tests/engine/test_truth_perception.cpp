@@ -58,6 +58,34 @@ class TestTruthPerception : public QObject {
   Q_OBJECT
 
  private slots:
+  void aCylindersGraspCentreIsOnItsRoundSide() {
+    // cold-light's cyan cup, turned about its axis as the approach comes in: the near side is
+    // one radius from the axis whatever the turn (the bounding box's corner, which the box
+    // formula gave, lies up to 41 % farther out: 14 mm in front of the cup at 45°).
+    runner::EpisodeOptions o;
+    o.scenario = "cold-light";
+    o.perception = runner::PerceptionMode::Truth;
+    runner::EpisodeRun run(o);
+    const sim::SimObject& cup = run.world().taskObject();
+    QCOMPARE(cup.spec().shape, sim::ObjectShape::Cylinder);
+    const Eigen::Isometry3d T = cup.T_world_object();
+    const Eigen::Vector3d axis = T.linear().col(2);
+    QVERIFY(axis.z() > 0.99);  // held upright
+    const double radius = cup.spec().size_m.x() / 2;
+    for (const double yaw_deg : {0.0, 20.0, 45.0, 70.0, 135.0, -100.0}) {
+      const Eigen::Vector3d approach =
+          Eigen::AngleAxisd(yaw_deg * 3.14159265358979 / 180.0, Eigen::Vector3d::UnitZ()) *
+          (T.linear() * Eigen::Vector3d::UnitX());
+      const Eigen::Vector3d d = sim::trueGraspCentre(cup, approach) - T.translation();
+      const Eigen::Vector3d across = d - d.dot(axis) * axis;
+      Eigen::Vector3d level = approach;
+      level.z() = 0.0;
+      QVERIFY2(std::abs(across.norm() - radius) < 1e-3,
+               qPrintable(QString("%1 deg: %2 m from the axis").arg(yaw_deg).arg(across.norm())));
+      QVERIFY(across.normalized().dot(-level.normalized()) > 0.99);  // on the side it comes from
+    }
+  }
+
   void measuresInTheTrueCameraAndReportsThroughTheEnginesPose() {
     GiverAtApproach s;
     QVERIFY(s.world.human().held());

@@ -68,6 +68,7 @@ class TestPerceptionVision : public QObject {
   void loadFreeHandAgainstTruth();
   void surfaceObjectIsConfirmedBeforeReported();
   void surfaceObjectIsGrippedBelowItsTop();
+  void cylinderOnSurfaceIsGrippedOnItsNearSide();
   void nearestBodyPointIsTheBodyNotTheArm();
   void noGoalFindsNothingButTheBody();
 };
@@ -310,9 +311,10 @@ void TestPerceptionVision::loadFreeHandAgainstTruth() {
 
 void TestPerceptionVision::surfaceObjectIsGrippedBelowItsTop() {
   // natural-receiver's juice box (13 cm) seen from the robot's side: the detector reports the
-  // matched side's centre, at mid-height; the grip goes 2.5 cm below the top, where the
-  // held-object geometry and the simulator's grasp centre have it (it was gripped 4.2 cm low,
-  // hung 4 cm higher than the over-palm pose assumed, and never reached the palm).
+  // matched side's centre, at mid-height; the grip goes vision::kGripBelowTopM (3 cm) below the
+  // top, where the held-object geometry and the simulator's grasp centre have it (it was
+  // gripped 4.2 cm low, hung 4 cm higher than the over-palm pose assumed, and never reached
+  // the palm; then 2.5 cm, half the 4 cm Grip_height of Eq. 4 instead of the 5 cm pads).
   test::VisionScene scene(scenario("natural-receiver", "juice-box", {}, 0.5));
   VisionPerception& p = sharedPerception();
   p.reset();
@@ -340,9 +342,54 @@ void TestPerceptionVision::surfaceObjectIsGrippedBelowItsTop() {
     const Eigen::Vector3d p_grip = view.frame.T_world_camera * *out.p_camera_grasp_centre;
     qInfo("frame %d: face centre %.1f mm, grip %.1f mm below the top", k,
           (top_z - p_target.z()) * 1000, (top_z - p_grip.z()) * 1000);
-    QVERIFY2(std::abs(top_z - p_grip.z() - 0.025) < 0.01,
+    QVERIFY2(std::abs(top_z - p_grip.z() - vision::kGripBelowTopM) < 0.01,
              qPrintable(QString::number(top_z - p_grip.z())));
     QVERIFY((p_grip.head<2>() - p_target.head<2>()).norm() < 1e-9);  // straight up from it
+  }
+  QVERIFY2(reported >= 3, qPrintable(QString::number(reported)));
+}
+
+void TestPerceptionVision::cylinderOnSurfaceIsGrippedOnItsNearSide() {
+  // A label's pose is the cylinder's axis; the pads go in from the side facing the robot's
+  // base (the table pick's radial approach), one radius nearer: the spice jar was gripped on
+  // its axis, the tcp 2 cm past it, the pads at the far side.
+  test::VisionScene scene(scenario("natural-receiver", "spice-jar", {}, 0.5));
+  VisionPerception& p = sharedPerception();
+  p.reset();
+  Request r;
+  r.goal = Goal::SurfaceObject;
+  r.object_id = 17;
+  const sim::SimObject& object = scene.world().taskObject();
+  QCOMPARE(object.spec().shape, sim::ObjectShape::Cylinder);
+  const Eigen::Vector3d centre = object.T_world_object().translation();
+  const double radius = object.spec().size_m.x() / 2;
+  const double top_z = centre.z() + object.spec().size_m.z() / 2;
+  const Eigen::Vector3d toward_robot = object.T_world_object().linear() * -Eigen::Vector3d::UnitX();
+  const Eigen::Vector2d to_base = -centre.head<2>().normalized();
+  constexpr double kDeg = 3.14159265358979 / 180.0;
+  int reported = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Isometry3d T =
+        test::cameraOblique(centre, toward_robot, (5 + k) * kDeg, 30 * kDeg, 0.55 - 0.005 * k);
+    scene.step(1.0 / 30.0);
+    test::SceneView view;
+    scene.view(T, view);
+    const Percept& out = p.perceive(r, view.frame);
+    if (out.packet.status != VisionStatus::ObjectOnSurface)
+      continue;
+    ++reported;
+    QVERIFY(out.p_camera_grasp_centre.has_value());
+    const Eigen::Vector3d p_grip = view.frame.T_world_camera * *out.p_camera_grasp_centre;
+    const Eigen::Vector2d off = p_grip.head<2>() - centre.head<2>();
+    qInfo(
+        "frame %d: grip %.1f mm toward the base from the axis (radius %.1f), %.1f mm across, "
+        "%.1f mm below the top",
+        k, off.dot(to_base) * 1000, radius * 1000, (off - off.dot(to_base) * to_base).norm() * 1000,
+        (top_z - p_grip.z()) * 1000);
+    // The label's PnP pose is good to ~1 cm (docs/vision.md): the near side, not the axis.
+    QVERIFY2(std::abs(off.dot(to_base) - radius) < 0.01,
+             qPrintable(QString::number(off.dot(to_base))));
+    QVERIFY(std::abs(top_z - p_grip.z() - vision::kGripBelowTopM) < 0.01);
   }
   QVERIFY2(reported >= 3, qPrintable(QString::number(reported)));
 }
