@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,42 @@ RgbdFrame flatFrame(float depth) {
   f.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 120, 200));
   f.depth_m = cv::Mat(480, 640, CV_32FC1, cv::Scalar(depth));
   return f;
+}
+
+/// What vision reported for a table object seen from the robot's side, in the world.
+struct SurfaceGrip {
+  Eigen::Vector3d p_world_target;  ///< The detector's point (a face's centre, a label's axis).
+  std::optional<Eigen::Vector3d> p_world_grip;  ///< Percept::p_camera_grasp_centre.
+};
+
+/// Eight oblique views of the scene's table object from the robot's side (0.55 → 0.52 m,
+/// 5–12° aside, 30° down), through the shared perception; one entry per reported frame.
+std::vector<SurfaceGrip> surfaceGripsFromTheRobotsSide(test::VisionScene& scene, int object_id) {
+  VisionPerception& p = sharedPerception();
+  p.reset();
+  Request r;
+  r.goal = Goal::SurfaceObject;
+  r.object_id = object_id;
+  const sim::SimObject& object = scene.world().taskObject();
+  const Eigen::Vector3d centre = object.T_world_object().translation();
+  const Eigen::Vector3d toward_robot = object.T_world_object().linear() * -Eigen::Vector3d::UnitX();
+  constexpr double kDeg = 3.14159265358979 / 180.0;
+  std::vector<SurfaceGrip> grips;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Isometry3d T =
+        test::cameraOblique(centre, toward_robot, (5 + k) * kDeg, 30 * kDeg, 0.55 - 0.005 * k);
+    scene.step(1.0 / 30.0);
+    test::SceneView view;
+    scene.view(T, view);
+    const Percept& out = p.perceive(r, view.frame);
+    if (out.packet.status != VisionStatus::ObjectOnSurface)
+      continue;
+    SurfaceGrip& g = grips.emplace_back();
+    g.p_world_target = view.frame.T_world_camera * out.packet.p_camera_target;
+    if (out.p_camera_grasp_centre)
+      g.p_world_grip = view.frame.T_world_camera * *out.p_camera_grasp_centre;
+  }
+  return grips;
 }
 
 }  // namespace
@@ -316,37 +353,19 @@ void TestPerceptionVision::surfaceObjectIsGrippedBelowItsTop() {
   // gripped 4.2 cm low, hung 4 cm higher than the over-palm pose assumed, and never reached
   // the palm; then 2.5 cm, half the 4 cm Grip_height of Eq. 4 instead of the 5 cm pads).
   test::VisionScene scene(scenario("natural-receiver", "juice-box", {}, 0.5));
-  VisionPerception& p = sharedPerception();
-  p.reset();
-  Request r;
-  r.goal = Goal::SurfaceObject;
-  r.object_id = 1;
-  const sim::SimObject& object = scene.world().taskObject();
-  const Eigen::Vector3d centre = object.T_world_object().translation();
-  const double top_z = centre.z() + object.spec().size_m.z() / 2;
-  const Eigen::Vector3d toward_robot = object.T_world_object().linear() * -Eigen::Vector3d::UnitX();
-  constexpr double kDeg = 3.14159265358979 / 180.0;
-  int reported = 0;
-  for (int k = 0; k < 8; ++k) {
-    const Eigen::Isometry3d T =
-        test::cameraOblique(centre, toward_robot, (5 + k) * kDeg, 30 * kDeg, 0.55 - 0.005 * k);
-    scene.step(1.0 / 30.0);
-    test::SceneView view;
-    scene.view(T, view);
-    const Percept& out = p.perceive(r, view.frame);
-    if (out.packet.status != VisionStatus::ObjectOnSurface)
-      continue;
-    ++reported;
-    QVERIFY(out.p_camera_grasp_centre.has_value());
-    const Eigen::Vector3d p_target = view.frame.T_world_camera * out.packet.p_camera_target;
-    const Eigen::Vector3d p_grip = view.frame.T_world_camera * *out.p_camera_grasp_centre;
-    qInfo("frame %d: face centre %.1f mm, grip %.1f mm below the top", k,
-          (top_z - p_target.z()) * 1000, (top_z - p_grip.z()) * 1000);
-    QVERIFY2(std::abs(top_z - p_grip.z() - vision::kGripBelowTopM) < 0.01,
-             qPrintable(QString::number(top_z - p_grip.z())));
-    QVERIFY((p_grip.head<2>() - p_target.head<2>()).norm() < 1e-9);  // straight up from it
+  const double top_z =
+      scene.taskObjectCentre().z() + scene.world().taskObject().spec().size_m.z() / 2;
+  const std::vector<SurfaceGrip> grips = surfaceGripsFromTheRobotsSide(scene, 1);
+  QVERIFY2(grips.size() >= 3, qPrintable(QString::number(grips.size())));
+  for (const SurfaceGrip& g : grips) {
+    QVERIFY(g.p_world_grip);
+    qInfo("face centre %.1f mm, grip %.1f mm below the top", (top_z - g.p_world_target.z()) * 1000,
+          (top_z - g.p_world_grip->z()) * 1000);
+    QVERIFY2(std::abs(top_z - g.p_world_grip->z() - vision::kGripBelowTopM) < 0.01,
+             qPrintable(QString::number(top_z - g.p_world_grip->z())));
+    // Straight up from it.
+    QVERIFY((g.p_world_grip->head<2>() - g.p_world_target.head<2>()).norm() < 1e-9);
   }
-  QVERIFY2(reported >= 3, qPrintable(QString::number(reported)));
 }
 
 void TestPerceptionVision::cylinderOnSurfaceIsGrippedOnItsNearSide() {
@@ -354,44 +373,27 @@ void TestPerceptionVision::cylinderOnSurfaceIsGrippedOnItsNearSide() {
   // base (the table pick's radial approach), one radius nearer: the spice jar was gripped on
   // its axis, the tcp 2 cm past it, the pads at the far side.
   test::VisionScene scene(scenario("natural-receiver", "spice-jar", {}, 0.5));
-  VisionPerception& p = sharedPerception();
-  p.reset();
-  Request r;
-  r.goal = Goal::SurfaceObject;
-  r.object_id = 17;
   const sim::SimObject& object = scene.world().taskObject();
   QCOMPARE(object.spec().shape, sim::ObjectShape::Cylinder);
-  const Eigen::Vector3d centre = object.T_world_object().translation();
+  const Eigen::Vector3d centre = scene.taskObjectCentre();
   const double radius = object.spec().size_m.x() / 2;
   const double top_z = centre.z() + object.spec().size_m.z() / 2;
-  const Eigen::Vector3d toward_robot = object.T_world_object().linear() * -Eigen::Vector3d::UnitX();
   const Eigen::Vector2d to_base = -centre.head<2>().normalized();
-  constexpr double kDeg = 3.14159265358979 / 180.0;
-  int reported = 0;
-  for (int k = 0; k < 8; ++k) {
-    const Eigen::Isometry3d T =
-        test::cameraOblique(centre, toward_robot, (5 + k) * kDeg, 30 * kDeg, 0.55 - 0.005 * k);
-    scene.step(1.0 / 30.0);
-    test::SceneView view;
-    scene.view(T, view);
-    const Percept& out = p.perceive(r, view.frame);
-    if (out.packet.status != VisionStatus::ObjectOnSurface)
-      continue;
-    ++reported;
-    QVERIFY(out.p_camera_grasp_centre.has_value());
-    const Eigen::Vector3d p_grip = view.frame.T_world_camera * *out.p_camera_grasp_centre;
-    const Eigen::Vector2d off = p_grip.head<2>() - centre.head<2>();
+  const std::vector<SurfaceGrip> grips = surfaceGripsFromTheRobotsSide(scene, 17);
+  QVERIFY2(grips.size() >= 3, qPrintable(QString::number(grips.size())));
+  for (const SurfaceGrip& g : grips) {
+    QVERIFY(g.p_world_grip);
+    const Eigen::Vector2d off = g.p_world_grip->head<2>() - centre.head<2>();
     qInfo(
-        "frame %d: grip %.1f mm toward the base from the axis (radius %.1f), %.1f mm across, "
-        "%.1f mm below the top",
-        k, off.dot(to_base) * 1000, radius * 1000, (off - off.dot(to_base) * to_base).norm() * 1000,
-        (top_z - p_grip.z()) * 1000);
+        "grip %.1f mm toward the base from the axis (radius %.1f), %.1f mm across, %.1f mm "
+        "below the top",
+        off.dot(to_base) * 1000, radius * 1000, (off - off.dot(to_base) * to_base).norm() * 1000,
+        (top_z - g.p_world_grip->z()) * 1000);
     // The label's PnP pose is good to ~1 cm (docs/vision.md): the near side, not the axis.
     QVERIFY2(std::abs(off.dot(to_base) - radius) < 0.01,
              qPrintable(QString::number(off.dot(to_base))));
-    QVERIFY(std::abs(top_z - p_grip.z() - vision::kGripBelowTopM) < 0.01);
+    QVERIFY(std::abs(top_z - g.p_world_grip->z() - vision::kGripBelowTopM) < 0.01);
   }
-  QVERIFY2(reported >= 3, qPrintable(QString::number(reported)));
 }
 
 void TestPerceptionVision::surfaceObjectIsConfirmedBeforeReported() {
