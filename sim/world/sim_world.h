@@ -57,8 +57,8 @@ class SimWorld {
   const HumanIntent& humanIntent() const { return behaviour_.current(); }
   const Scenario& scenario() const { return scenario_; }
   const std::vector<std::unique_ptr<SimObject>>& objects() const { return objects_; }
+  LightingPreset lighting() const { return lighting_; }  ///< The scenario's, parsed.
   /// The object the scenario's task is about (held by a giver, on the table for to-human).
-  LightingPreset lighting() const { return lighting_; }
   const SimObject& taskObject() const { return *task_object_; }
   const ContactRecorder& contacts() const { return contacts_; }
 
