@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/control/arm_model.h"
+#include "engine/task/phase_geometry.h"
 #include "engine/task/workcell.h"
 #include "sim/link/sim_robot_link.h"
 #include "sim/link/truth_perception.h"
@@ -69,6 +70,12 @@ std::string whereIs(const sim::SimWorld& world) {
 }
 
 }  // namespace
+
+Eigen::Vector3d trueGraspTarget(const sim::SimWorld& world, const task::Engine& engine) {
+  const Eigen::Vector3d approach = world.arm().T_world_tcp().linear().col(2);
+  return sim::trueGraspCentre(world.taskObject(), approach) + approach * task::kGraspDepthM +
+         Eigen::Vector3d::UnitZ() * engine.telemetry().grasp_raise_m;
+}
 
 const char* perceptionModeName(PerceptionMode mode) {
   return mode == PerceptionMode::Vision ? "vision" : "truth";
@@ -220,11 +227,8 @@ bool EpisodeRun::step() {
     // Truth: where the pads' centre is against where a centred grip goes, raised as much as
     // the engine chose to raise it after a blocked approach (the free band above a hand: the
     // grasp it aimed for, as 004's hand-to-target distance is to the target it servoed on).
-    const sim::SimObject& object = world.taskObject();
     const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
-    const Eigen::Vector3d approach = T_tcp.linear().col(2);
-    const Eigen::Vector3d grasp = sim::trueGraspCentre(object, approach) + approach * 0.02 +
-                                  Eigen::Vector3d::UnitZ() * p.engine->telemetry().grasp_raise_m;
+    const Eigen::Vector3d grasp = trueGraspTarget(world, *p.engine);
     p.result.final_error_m = (T_tcp.translation() - grasp).norm();
     if (getenv("HANDOVER_DEBUG_GRASP")) {
       const Eigen::Vector3d e = T_tcp.linear().transpose() * (T_tcp.translation() - grasp);

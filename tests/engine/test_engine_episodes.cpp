@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "runner/episode.h"
-#include "sim/link/truth_perception.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/sim_world.h"
 
@@ -30,13 +29,8 @@ struct GraspTruth {
 
 Eigen::Vector3d graspErrorInTool(const sim::SimWorld& world, const task::Engine& engine) {
   const Eigen::Isometry3d T_tcp = world.arm().T_world_tcp();
-  const Eigen::Vector3d approach = T_tcp.linear().col(2);
-  // As runner/episode.cpp: the pads' centre 2 cm past the near face, in the pads' band, raised
-  // as the engine raised its grasp after a blocked approach.
-  const Eigen::Vector3d grasp = sim::trueGraspCentre(world.taskObject(), approach) +
-                                approach * 0.02 +
-                                Eigen::Vector3d::UnitZ() * engine.telemetry().grasp_raise_m;
-  return T_tcp.linear().transpose() * (T_tcp.translation() - grasp);
+  return T_tcp.linear().transpose() *
+         (T_tcp.translation() - runner::trueGraspTarget(world, engine));
 }
 
 runner::EpisodeResult run(const QString& scenario, runner::PerceptionMode mode, GraspTruth& grasp) {
