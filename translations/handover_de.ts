@@ -130,6 +130,14 @@
         <translation>Zur Grundstellung</translation>
     </message>
     <message>
+        <source>over-object</source>
+        <translation>Über den Gegenstand</translation>
+    </message>
+    <message>
+        <source>touch-object</source>
+        <translation>Gegenstand antasten</translation>
+    </message>
+    <message>
         <source>to-object</source>
         <translation>Zum Gegenstand</translation>
     </message>

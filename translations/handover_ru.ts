@@ -130,6 +130,14 @@
         <translation>В исходное</translation>
     </message>
     <message>
+        <source>over-object</source>
+        <translation>Над предметом</translation>
+    </message>
+    <message>
+        <source>touch-object</source>
+        <translation>Касание предмета</translation>
+    </message>
+    <message>
         <source>to-object</source>
         <translation>К предмету</translation>
     </message>

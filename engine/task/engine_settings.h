@@ -105,8 +105,13 @@ struct EngineSettings {
   /// costs ~0.2 s at the approach gain; the stationary trigger often closes first, at ~0.9 mm).
   double arrive_tolerance_m = 0.0005;
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
+  /// To-human: before the table pick, touch the object's top with the gripper body and take
+  /// the grip's height from there (over-object, touch-object): the arm model's error changes
+  /// by up to 8 mm vertically between the table view and the pick. Off for objects that must
+  /// not be touched there; the height seen from the table view is then used as it is.
+  bool touch_object_top = true;
   /// To-human: the pull the human must apply before the robot lets go (000 §3E "desired force").
-  double release_pull_n = 6.0;
+  double release_pull_n = 5.0;
   /// Also let go on a tap (002's shear-force derivative rule). Off by default: the palm taking
   /// the object's weight looks like a tap, and a receiver who never closes would drop it.
   bool release_on_tap = false;

@@ -16,6 +16,8 @@ const std::vector<const char*>& allPhaseNames() {
       QT_TRANSLATE_NOOP("Phase", "release"),
       QT_TRANSLATE_NOOP("Phase", "home"),
       // To the human.
+      QT_TRANSLATE_NOOP("Phase", "over-object"),
+      QT_TRANSLATE_NOOP("Phase", "touch-object"),
       QT_TRANSLATE_NOOP("Phase", "to-object"),
       QT_TRANSLATE_NOOP("Phase", "approach-object"),
       QT_TRANSLATE_NOOP("Phase", "to-human"),

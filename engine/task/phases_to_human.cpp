@@ -38,23 +38,153 @@ Eigen::Isometry3d pickPose(const PhaseContext& ctx, double standoff_m, double li
   return makePose(R, p);
 }
 
-/// Freezes where the object was seen and goes in front of it.
+/// The gripper body's underside below the tool axis (the engine's drawing of its gripper, as
+/// sim/physics/arm_geometry.cpp builds it: an 8 cm-tall body): the lowest part ahead of the
+/// wrist sensor, what touches an object's top. (Touching with the closed pads instead, which
+/// lie on the axis, read the top 6.3 mm low even with the exact arm model.)
+constexpr double kBodyBelowAxisM = 0.04;
+/// Touching the top, the tcp this far past the near face: the body (2.5–8.5 cm behind the tcp)
+/// then lies over the object's first 4.5 cm and the wrist sensor behind it, which reaches 1 cm
+/// lower, 1.5 cm clear in front of the near face. A sensor that struck the top's edge anyway
+/// would read it 1 cm high.
+constexpr double kTouchPastNearFaceM = 0.07;
+/// The body's underside starts this far above the top seen from the table view (the arm
+/// model's drift between that view and the pick measured up to 8.4 mm; vision's top ~1 cm).
+constexpr double kTouchClearanceM = 0.03;
+/// The last part of the way down to the top seen, and as far below it, is slow.
+constexpr double kTouchSlowFromM = 0.015;
+/// A touch this far from the top seen is not the top (another object, the table).
+constexpr double kTouchGateM = 0.02;
+
+/// Above the table object, the tool level and turned toward it, the body's underside
+/// kTouchClearanceM above its top.
+Eigen::Isometry3d overObjectTop(const PhaseContext& ctx) {
+  const Eigen::Vector3d p_grasp = ctx.board.p_world_object_pick;
+  const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), pickYaw(p_grasp));
+  Eigen::Vector3d p = p_grasp + R.col(2) * kTouchPastNearFaceM;
+  p.z() += vision::kGripBelowTopM + kBodyBelowAxisM + kTouchClearanceM;
+  return makePose(R, p);
+}
+
+/// Freezes where the object was seen and goes above it.
+class OverObjectPhase : public Phase {
+ public:
+  const char* name() const override { return "over-object"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    ctx.board.p_world_object_pick = in.target->p_world_mean;
+    ctx.board.pick_touched = false;
+  }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    if (!ctx.settings.touch_object_top)
+      return PhaseResult::success();
+    out.perception.goal = perception::Goal::SurfaceObject;
+    out.perception.object_id = ctx.task.object.id;
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = overObjectTop(ctx);
+    out.max_speed_m_s = ctx.settings.transport_speed_m_s;
+    // Within 1 cm is near enough: the touch starts 3 cm above the top and the body covers
+    // 4.5 cm of it.
+    return reached(in.arm->T_world_tcp, out.T_world_goal, 0.01) ? PhaseResult::success()
+                                                                : PhaseResult::running();
+  }
+};
+
+/// Down onto the object's top until it bears on the gripper body, then up again. The height of the
+/// grip comes from where the top was touched, not from the table view: between that view
+/// (tool pitched down, 0.4 m above the table) and the pick the arm model's error changes by up
+/// to 8 mm vertically (natural-receiver, wandering-receiver in truth), and every millimetre of
+/// it lands across the pads. Touched next to the pick pose the change is what is left. A
+/// light, slow touch (1 N over the weight-free reading) that no standing object minds.
+class TouchObjectPhase : public Phase {
+ public:
+  const char* name() const override { return "touch-object"; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
+  void onStart(PhaseContext&, const PhaseInputs& in) override {
+    T_world_start_ = in.arm->T_world_tcp;
+    goal_ = T_world_start_;
+    goal_.translation().z() -= 2.0 * kTouchClearanceM;  // as far below the top seen as above
+    start_fz_ = in.f_ext_world.z();
+    contact_s_ = 0.0;
+    rising_ = false;
+  }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    if (!ctx.settings.touch_object_top)
+      return PhaseResult::success();
+    out.perception.goal = perception::Goal::SurfaceObject;
+    out.perception.object_id = ctx.task.object.id;
+    out.motion = PhaseCommand::Motion::Pose;
+    out.expect_contact = true;
+    if (rising_) {  // clear of the top before to-object moves back
+      out.T_world_goal = T_world_up_;
+      out.max_speed_m_s = 0.05;
+      return reached(in.arm->T_world_tcp, T_world_up_, 0.005) ? PhaseResult::success()
+                                                              : PhaseResult::running();
+    }
+    out.T_world_goal = goal_;
+    // Quick down to just above where the top could be, then slow: a box struck at 2 cm/s
+    // pushes back 29 N within one 4 ms step (SF_force's 25 N), at 4 mm/s a few newtons.
+    const double body_above_top_seen_m = in.arm->T_world_tcp.translation().z() -
+                                         (T_world_start_.translation().z() - kTouchClearanceM);
+    out.max_speed_m_s = body_above_top_seen_m > kTouchSlowFromM ? 0.02 : 0.004;
+    contact_s_ = in.f_ext_world.z() - start_fz_ > 1.0 ? contact_s_ + in.dt_s : 0.0;
+    if (contact_s_ >= 0.008) {
+      const double top_z = in.arm->T_world_tcp.translation().z() - kBodyBelowAxisM;
+      const double pick_z = top_z - vision::kGripBelowTopM;
+      if (std::abs(pick_z - ctx.board.p_world_object_pick.z()) <= kTouchGateM) {
+        ctx.board.p_world_object_pick.z() = pick_z;
+        ctx.board.pick_touched = true;
+      }
+    }
+    if (contact_s_ >= 0.008 || reached(in.arm->T_world_tcp, goal_, 0.004)) {
+      // (Reached: nothing there as low as the top could be, the height seen is kept.)
+      rising_ = true;
+      T_world_up_ = in.arm->T_world_tcp;
+      T_world_up_.translation().z() += 0.015;
+    }
+    return PhaseResult::running();
+  }
+
+ private:
+  Eigen::Isometry3d T_world_start_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_up_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
+  double start_fz_ = 0.0;
+  double contact_s_ = 0.0;
+  bool rising_ = false;
+};
+
+/// In front of the object, level at the grip's height: back first at the height it is at (the
+/// body's underside is only 3 cm over the top there), then down.
 class ToObjectPhase : public Phase {
  public:
   const char* name() const override { return "to-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
-    ctx.board.p_world_object_pick = in.target->p_world_mean;
+    lift_m_ = ctx.settings.touch_object_top
+                  ? std::max(0.0, in.arm->T_world_tcp.translation().z() -
+                                      pickPose(ctx, kStandoffM, 0.0).translation().z())
+                  : 0.0;  // straight from the table view
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     out.perception.goal = perception::Goal::SurfaceObject;
     out.perception.object_id = ctx.task.object.id;
     out.motion = PhaseCommand::Motion::Pose;
-    out.T_world_goal = pickPose(ctx, 0.15, 0.0);
     out.max_speed_m_s = ctx.settings.transport_speed_m_s;
+    out.T_world_goal = pickPose(ctx, kStandoffM, lift_m_);
+    // A waypoint only: within 1 cm of it the body is behind the near face, down may begin.
+    if (lift_m_ > 0.0 && reached(in.arm->T_world_tcp, out.T_world_goal, 0.01))
+      lift_m_ = 0.0;
+    if (lift_m_ > 0.0)
+      return PhaseResult::running();
+    out.T_world_goal = pickPose(ctx, kStandoffM, 0.0);
     return reached(in.arm->T_world_tcp, out.T_world_goal, 0.004) ? PhaseResult::success()
                                                                  : PhaseResult::running();
   }
+
+ private:
+  static constexpr double kStandoffM = 0.15;
+  double lift_m_ = 0.0;
 };
 
 /// 000 §3B: "it will move 20 mm in z direction toward the object before establishing any
@@ -68,12 +198,14 @@ class SurfaceGraspApproachPhase : public Phase {
     out.motion = PhaseCommand::Motion::Pose;
     out.T_world_goal = pickPose(ctx, 0.0, 0.0);
     out.max_speed_m_s = 0.05;
+    out.gain_1_s = ctx.settings.approach_gain_1_s;
     out.expect_contact = true;
     out.about_to_close = true;
     const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
     const double push = -in.f_ext_world.head<3>().dot(tool_z);
     contact_s_ = push > 3.0 ? contact_s_ + in.dt_s : 0.0;
-    if (contact_s_ > 0.02 || reached(in.arm->T_world_tcp, out.T_world_goal, 0.003))
+    if (contact_s_ > 0.02 ||
+        reached(in.arm->T_world_tcp, out.T_world_goal, ctx.settings.arrive_tolerance_m))
       return PhaseResult::success();
     return PhaseResult::running();
   }
@@ -228,6 +360,8 @@ PhaseList toHumanPhases() {
       std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman));
   phases.push_back(std::make_unique<FindTargetPhase>("find-object", announce::kLookingForObject,
                                                      perception::Goal::SurfaceObject, &tableView));
+  phases.push_back(std::make_unique<OverObjectPhase>());
+  phases.push_back(std::make_unique<TouchObjectPhase>());
   phases.push_back(std::make_unique<ToObjectPhase>());
   phases.push_back(std::make_unique<SurfaceGraspApproachPhase>());
   phases.push_back(std::make_unique<ClosePhase>(false, perception::Goal::SurfaceObject, nullptr));

@@ -202,6 +202,47 @@ class TestEngineCore : public QObject {
     QVERIFY2(palm_squeeze_n < 1.0, "no finger pressed on the hand while the gripper closed");
   }
 
+  void tablePickTakesItsHeightFromTheTop_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<bool>("touch");
+    QTest::newRow("juice box, touched") << "natural-receiver" << true;
+    QTest::newRow("juice box, as seen") << "natural-receiver" << false;
+    QTest::newRow("spice jar, touched") << "wandering-receiver" << true;
+    QTest::newRow("spice jar, as seen") << "wandering-receiver" << false;
+  }
+
+  void tablePickTakesItsHeightFromTheTop() {
+    // Between the table view (tool pitched down, 0.4 m above the table) and the pick the arm
+    // model's error changes by 7–8 mm vertically: gripped at the height seen, the pads sit that
+    // far up the object. Touched, the height is measured next to the pick pose.
+    QFETCH(QString, scenario);
+    QFETCH(bool, touch);
+    runner::EpisodeOptions o = truthOptions(qPrintable(scenario));
+    o.settings.touch_object_top = touch;
+    runner::EpisodeRun run(o);
+    run.start();
+    std::optional<Eigen::Vector3d> e_tool;  // at the close; x is vertical, across the pads
+    while (run.step()) {
+      if (!e_tool && std::string(run.engine().phaseName()) == "close") {
+        const Eigen::Isometry3d T_tcp = run.world().arm().T_world_tcp();
+        e_tool = T_tcp.linear().transpose() *
+                 (T_tcp.translation() - runner::trueGraspTarget(run.world(), run.engine()));
+      }
+    }
+    const runner::EpisodeResult r = run.finish();
+    QVERIFY2(e_tool, "the gripper closed");
+    qInfo("grasp error in the tool frame at the close: %.1f %.1f %.1f mm", e_tool->x() * 1e3,
+          e_tool->y() * 1e3, e_tool->z() * 1e3);
+    if (!touch) {
+      QVERIFY2(std::abs(e_tool->x()) > 0.006, "the control row shows the model's vertical drift");
+      return;
+    }
+    // Success also says the touch tripped no SF_force (25 N in a phase expecting contact).
+    QVERIFY2(r.engine.success, json(r).constData());
+    QVERIFY2(std::abs(e_tool->x()) < 0.0035, "the grip's height from the touch");
+    QVERIFY2(r.final_error_m && *r.final_error_m < 0.005, json(r).constData());
+  }
+
   void toHumanEndsInTheHand() {
     const runner::EpisodeResult r = runner::runEpisode(truthOptions("natural-receiver"));
     qInfo().noquote() << json(r);

@@ -150,8 +150,8 @@ void TestEngineEpisodes::catalogue() {
 }
 
 void TestEngineEpisodes::cleanupTestCase() {
-  // The whole truth catalogue: the median final error of its successful grasps. 004's 5 mm is
-  // not reached (6.6 mm: docs/engine.md); this guards what is (it was 8.4 mm).
+  // The whole truth catalogue: the median final error of its successful grasps, within 004's
+  // 5 mm (4.2 mm since the table picks touch the object's top: docs/engine.md).
   if (final_errors_m_.empty() || rows_ < 19)
     return;  // a subset (HANDOVER_EPISODES) or the vision run
   std::vector<double> e = final_errors_m_;
@@ -160,7 +160,7 @@ void TestEngineEpisodes::cleanupTestCase() {
       e.size() % 2 ? e[e.size() / 2] : 0.5 * (e[e.size() / 2 - 1] + e[e.size() / 2]);
   qInfo("final error at the grasp, %zu successful truth episodes: median %.1f mm (%.1f–%.1f)",
         e.size(), median * 1e3, e.front() * 1e3, e.back() * 1e3);
-  QVERIFY2(median <= 0.007, QByteArray::number(median * 1e3) + " mm");
+  QVERIFY2(median <= 0.005, QByteArray::number(median * 1e3) + " mm");
 }
 
 QTEST_GUILESS_MAIN(TestEngineEpisodes)
