@@ -34,14 +34,19 @@ const Eigen::Vector3d& Admittance::update(const Eigen::Vector3d& f_ext_world, do
 
 Eigen::Vector3d ZeroForcePriority::combine(const Eigen::Vector3d& v_visual_world,
                                            const Eigen::Vector3d& v_zero_force_world,
-                                           const Eigen::Vector3d& f_ext_world) {
+                                           const Eigen::Vector3d& f_ext_world, double dt_s) {
   const double f = f_ext_world.norm();
   if (suspended_) {
     suspended_ = !(f < settings_.resume_threshold_n);  // NaN force keeps the visual loop off
+  } else if (!std::isfinite(f)) {
+    suspended_ = true;
   } else {
-    suspended_ = f > settings_.contact_threshold_n || !std::isfinite(f);
+    above_s_ = f > settings_.contact_threshold_n ? above_s_ + dt_s : 0.0;
+    suspended_ = above_s_ >= settings_.contact_hold_s;
   }
-  return suspended_ ? v_zero_force_world : Eigen::Vector3d(v_visual_world + v_zero_force_world);
+  if (suspended_)
+    above_s_ = 0.0;
+  return suspended_ ? v_zero_force_world : v_visual_world;
 }
 
 bool PullRelease::update(double now_s, const Eigen::Vector3d& f_ext_world) {

@@ -49,6 +49,9 @@ struct ZeroForcePrioritySettings {
   double contact_threshold_n = 5.0;
   /// The visual loop resumes only when the force has fallen below this (hysteresis).
   double resume_threshold_n = 3.0;
+  /// A contact is the threshold exceeded this long. Ours: starting a fast move, the tool's own
+  /// inertia reads 7–8 N on the wrist sensor for ~10 ms (`raise`, measured in hold-and-drive).
+  double contact_hold_s = 0.03;
 };
 
 class ZeroForcePriority {
@@ -56,17 +59,23 @@ class ZeroForcePriority {
   explicit ZeroForcePriority(const ZeroForcePrioritySettings& settings = {})
       : settings_(settings) {}
 
-  /// Without contact the two loops add (the zero-force one is zero inside its dead band); with
-  /// contact the visual command is suspended and only the zero-force loop drives.
+  /// Without contact the visual command alone (below the threshold the wrist reads the tool's
+  /// own inertia and the sensor's noise, not an obstacle: adding their yield only perturbed
+  /// every free motion); with contact the visual command is suspended and only the zero-force
+  /// loop drives.
   Eigen::Vector3d combine(const Eigen::Vector3d& v_visual_world,
                           const Eigen::Vector3d& v_zero_force_world,
-                          const Eigen::Vector3d& f_ext_world);
+                          const Eigen::Vector3d& f_ext_world, double dt_s);
   bool visualSuspended() const { return suspended_; }
-  void reset() { suspended_ = false; }
+  void reset() {
+    suspended_ = false;
+    above_s_ = 0.0;
+  }
 
  private:
   ZeroForcePrioritySettings settings_;
   bool suspended_ = false;
+  double above_s_ = 0.0;  ///< How long the force has been above the contact threshold.
 };
 
 /// 000 §3E: to the human, the robot "will release the object when the human pulls the object with

@@ -29,6 +29,8 @@ Engine::Engine(RobotLink& link, perception::Perception& perception, control::Arm
       supervisor_(settings_.safety),
       guard_(link_, supervisor_),
       force_(toolMassOf(model_), settings_.wrist_force),
+      yield_(settings_.admittance),
+      zero_force_(settings_.zero_force),
       tracker_(settings_.tracker) {
   pending_.reserve(8);
 }
@@ -420,6 +422,30 @@ void Engine::command(const PhaseCommand& cmd, const PhaseInputs& in, double now_
     twist = control::poseErrorTwist(arm_.T_world_tcp, cmd.T_world_goal, servo, 1.0);
   } else if (cmd.motion == PhaseCommand::Motion::Twist) {
     twist = cmd.twist_world;
+  }
+
+  // 004 §VI-B: while the tool moves free (tracking, transport, the approach until the close
+  // triggers take over) a contact the phase does not expect suspends its motion, and the
+  // zero-force loop, which yields along the force, drives alone until the force has fallen
+  // below its resume level. Not with an object held (its weight is in the tared force) nor in
+  // a phase that pushes on purpose.
+  const bool zero_force_applies = settings_.zero_force_loop &&
+                                  cmd.motion != PhaseCommand::Motion::Hold && !cmd.expect_contact &&
+                                  !cmd.about_to_close && !board_.holding;
+  if (zero_force_applies) {
+    const Eigen::Vector3d f = in.f_ext_world.head<3>();
+    const bool was_suspended = zero_force_.visualSuspended();
+    twist.head<3>() = zero_force_.combine(twist.head<3>(), yield_.update(f, in.dt_s), f, in.dt_s);
+    if (zero_force_.visualSuspended()) {
+      twist.tail<3>().setZero();
+      if (!was_suspended)
+        post(EngineEvent::Kind::Status, now_s,
+             "unexpected contact (" + std::to_string(static_cast<int>(f.norm())) +
+                 " N): the zero-force loop has priority");
+    }
+  } else {
+    zero_force_.reset();
+    yield_.reset();
   }
 
   // Safety sees exactly what is about to be commanded.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/control/admittance.h"
 #include "engine/control/arm_model.h"
 #include "engine/control/servo.h"
 #include "engine/control/wrist_force.h"
@@ -129,6 +130,9 @@ class Engine {
   safety::GuardedRobot guard_;
   control::WristForceEstimator force_;
   control::ServoWorkspace servo_ws_;
+  /// 004 §VI-B's zero-force loop: the yield it commands and its priority over the phase's.
+  control::Admittance yield_;
+  control::ZeroForcePriority zero_force_;
   vision::TargetTracker tracker_;
 
   TaskSpec task_;

@@ -58,6 +58,10 @@ struct EngineSettings {
   control::HandStabilitySettings stability;
   control::WristForceSettings wrist_force;
   control::AdmittanceSettings admittance;
+  /// 004 §VI-B: an unexpected contact (above ZeroForcePrioritySettings' 5 N) suspends the
+  /// phase's motion and the tool yields along the force with `admittance` (Engine::command).
+  bool zero_force_loop = true;
+  control::ZeroForcePrioritySettings zero_force;
   control::CloseTriggerSettings close;
   control::LineOfSightSettings line_of_sight;  ///< The approach below the depth sensor's range.
   control::TapDetectorSettings tap;

@@ -324,13 +324,22 @@ void TestForce::zeroForceLoopSuspendsTheVisualLoop() {
   ZeroForcePriority p;
   const Eigen::Vector3d visual(0.1, 0.0, 0.0);
   const Eigen::Vector3d zero_force(-0.02, 0.0, 0.01);
-  QVERIFY((p.combine(visual, Eigen::Vector3d::Zero(), {1.0, 0, 0}) - visual).norm() < 1e-15);
+  const double dt = 0.004;
+  QVERIFY((p.combine(visual, Eigen::Vector3d::Zero(), {1.0, 0, 0}, dt) - visual).norm() < 1e-15);
   QVERIFY(!p.visualSuspended());
-  QVERIFY((p.combine(visual, zero_force, {-6.0, 0, 0}) - zero_force).norm() < 1e-15);
-  QVERIFY(p.visualSuspended());
-  QVERIFY((p.combine(visual, zero_force, {-4.0, 0, 0}) - zero_force).norm() < 1e-15);
+  // A spike shorter than contact_hold_s (the tool's own inertia starting a move) is no contact.
+  for (int k = 0; k < 5; ++k)
+    p.combine(visual, zero_force, {-8.0, 0, 0}, dt);
+  QVERIFY(!p.visualSuspended());
+  p.combine(visual, zero_force, {-1.0, 0, 0}, dt);
+  for (int k = 0; k < 7; ++k)
+    p.combine(visual, zero_force, {-6.0, 0, 0}, dt);
+  QVERIFY(!p.visualSuspended());  // 28 ms
+  QVERIFY((p.combine(visual, zero_force, {-6.0, 0, 0}, dt) - zero_force).norm() < 1e-15);
+  QVERIFY(p.visualSuspended());  // 32 ms
+  QVERIFY((p.combine(visual, zero_force, {-4.0, 0, 0}, dt) - zero_force).norm() < 1e-15);
   QVERIFY(p.visualSuspended());  // hysteresis: still above the 3 N resume level
-  QVERIFY((p.combine(visual, zero_force, {-2.0, 0, 0}) - (visual + zero_force)).norm() < 1e-15);
+  QVERIFY((p.combine(visual, zero_force, {-2.0, 0, 0}, dt) - visual).norm() < 1e-15);
   QVERIFY(!p.visualSuspended());
 }
 

@@ -3,6 +3,8 @@
 # through the vision pipeline (those that pass there today; docs/engine.md lists the others).
 handover_add_test(test_engine_core SOURCES test_engine_core.cpp
   LIBS handover_episode LABELS quick)
+handover_add_test(test_zero_force_loop SOURCES test_zero_force_loop.cpp
+  LIBS handover_episode LABELS quick)
 handover_add_test(test_truth_perception SOURCES test_truth_perception.cpp
   LIBS handover_episode LABELS quick)
 handover_add_test(test_engine_episodes SOURCES test_engine_episodes.cpp

@@ -1,0 +1,164 @@
+// 004 §VI-B in the engine: an unexpected contact suspends the phase's motion and the zero-force
+// loop yields along the force. A scripted robot (it reports a fixed pose and the wrench the test
+// puts on its wrist; it does not move) shows what the engine commands.
+
+#include <QtTest>
+#include <optional>
+#include <string>
+
+#include "engine/control/arm_model.h"
+#include "engine/perception/perception.h"
+#include "engine/robot/robot_link.h"
+#include "engine/task/engine.h"
+#include "sim/physics/arm_params.h"
+
+using namespace handover;
+
+namespace {
+
+class ScriptedLink final : public RobotLink {
+ public:
+  bool readState(RobotState& state) override {
+    state = state_;
+    return true;
+  }
+  bool readFrame(CameraFrame& frame) override {
+    // A frame every 33 ms keeps the camera watchdog quiet; its content is never looked at.
+    if (state_.stamp_s - last_frame_s_ < 1.0 / 30.0)
+      return false;
+    last_frame_s_ = state_.stamp_s;
+    frame.stamp_s = state_.stamp_s;
+    return true;
+  }
+  std::optional<Skeleton> readSkeleton() override { return std::nullopt; }
+  void sendMotion(const MotionCommand& command) override { last_motion = command; }
+  void sendGripper(const GripperCommand&) override {}
+  void protectiveStop() override { ++stops; }
+  std::string describe() const override { return "scripted"; }
+
+  RobotState state_;
+  double last_frame_s_ = -1.0;
+  MotionCommand last_motion;
+  int stops = 0;
+};
+
+class SeesNothing final : public perception::Perception {
+ public:
+  const perception::Percept& perceive(const perception::Request&,
+                                      const CameraFrame& frame) override {
+    out_ = {};
+    out_.stamp_s = frame.stamp_s;
+    out_.T_world_camera = frame.T_world_camera;
+    return out_;
+  }
+  void reset() override {}
+
+ private:
+  perception::Percept out_;
+};
+
+struct Run {
+  Eigen::Vector3d v_world_tcp = Eigen::Vector3d::Zero();  ///< Commanded, by the engine's model.
+  std::string phase;
+  int stops = 0;
+  bool contact_event = false;
+};
+
+/// Starts from-human at home (its first phase raises the tool 0.3 m: a motion near the human,
+/// nothing held), runs `before_s`, then pushes on the tool with `f_world` for `push_s`.
+Run run(bool zero_force_loop, const Eigen::Vector3d& f_world, double push_s) {
+  ScriptedLink link;
+  SeesNothing perception;
+  task::EngineSettings settings;
+  settings.zero_force_loop = zero_force_loop;
+  task::Engine engine(link, perception,
+                      control::loadArmModel(HANDOVER_RESOURCE_DIR "/robot/arm_model.json"),
+                      settings);
+  link.state_.q = sim::ArmParams{}.home_q;
+  link.state_.gripper_width_m = settings.open_width_m;
+  const Wrench w_rest = (Wrench() << 0.0, 0.0, -9.0, 0.0, 0.0, 0.0).finished();
+  link.state_.wrench_sensor = w_rest;
+  task::TaskSpec spec;
+  spec.kind = task::TaskKind::FromHuman;
+  engine.start(spec, 0.0);
+  const double dt = settings.control_period_s;
+  double t = 0.0;
+  Run r;
+  for (; t < 0.3 + push_s; t += dt) {
+    link.state_.stamp_s = t;
+    if (t >= 0.3) {
+      // What the world puts on the tool, as the sensor (flange axes) reads it: q does not
+      // change, so the tare's gravity still holds.
+      const Eigen::Matrix3d R_world_sensor = engine.arm().T_world_sensor.linear();
+      link.state_.wrench_sensor = w_rest;
+      link.state_.wrench_sensor.head<3>() += R_world_sensor.transpose() * f_world;
+    }
+    engine.update(t);
+    for (const task::EngineEvent& e : engine.drainEvents())
+      r.contact_event |= e.text.find("zero-force loop") != std::string::npos;
+  }
+  if (link.last_motion.kind == MotionCommand::Kind::JointVelocity)
+    r.v_world_tcp = (engine.arm().J_world_tcp * link.last_motion.qd).head<3>();
+  r.phase = engine.phaseName();
+  r.stops = link.stops;
+  return r;
+}
+
+}  // namespace
+
+class TestZeroForceLoop : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void freeMotionIsTheVisualLoops() {
+    const Run r = run(true, Eigen::Vector3d::Zero(), 0.2);
+    QCOMPARE(QString::fromStdString(r.phase), QString("raise"));
+    QVERIFY2(r.v_world_tcp.z() > 0.05, "raising, nothing touches the tool");
+    QVERIFY(!r.contact_event);
+  }
+
+  void anUnexpectedPushSuspendsTheMotion_data() {
+    QTest::addColumn<bool>("zero_force_loop");
+    QTest::newRow("zero-force loop") << true;
+    QTest::newRow("without (control)") << false;
+  }
+
+  void anUnexpectedPushSuspendsTheMotion() {
+    // 8 N down on a tool that is raising: more than the loop's 5 N contact threshold, less
+    // than SF_force's 25 N, so no safety trip decides it.
+    QFETCH(bool, zero_force_loop);
+    const Eigen::Vector3d push(0.0, 0.0, -8.0);
+    const Run r = run(zero_force_loop, push, 0.3);
+    qInfo("commanded tcp velocity %.3f %.3f %.3f m/s", r.v_world_tcp.x(), r.v_world_tcp.y(),
+          r.v_world_tcp.z());
+    QCOMPARE(r.stops, 0);
+    QCOMPARE(QString::fromStdString(r.phase), QString("raise"));
+    if (!zero_force_loop) {
+      QVERIFY2(r.v_world_tcp.z() > 0.05, "the control keeps raising into the push");
+      return;
+    }
+    QVERIFY(r.contact_event);
+    // Along the force, at the admittance's steady speed (8 N − 1.5 N dead band) / 50 N·s/m.
+    QVERIFY2(r.v_world_tcp.normalized().dot(push.normalized()) > 0.95, "it yields to the push");
+    QVERIFY(std::abs(r.v_world_tcp.norm() - 6.5 / 50.0) < 0.02);
+  }
+
+  void aPushBelowTheThresholdOrTooShortIsNoContact_data() {
+    QTest::addColumn<double>("force_n");
+    QTest::addColumn<double>("push_s");
+    QTest::newRow("3 N, held") << 3.0 << 0.3;
+    QTest::newRow("8 N for 12 ms (the tool's inertia starting a move)") << 8.0 << 0.012;
+  }
+
+  void aPushBelowTheThresholdOrTooShortIsNoContact() {
+    QFETCH(double, force_n);
+    QFETCH(double, push_s);
+    const Run free = run(true, Eigen::Vector3d::Zero(), push_s);
+    const Run r = run(true, Eigen::Vector3d(0.0, 0.0, -force_n), push_s);
+    QVERIFY(!r.contact_event);
+    QVERIFY((r.v_world_tcp - free.v_world_tcp).norm() < 1e-9);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestZeroForceLoop)
+#include "test_zero_force_loop.moc"
