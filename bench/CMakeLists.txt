@@ -27,6 +27,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_episode.cpp)
   add_executable(bench_episode bench_episode.cpp)
   target_link_libraries(bench_episode PRIVATE handover_episode)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_grasp_error.cpp)
+  add_executable(bench_grasp_error bench_grasp_error.cpp)
+  target_link_libraries(bench_grasp_error PRIVATE handover_episode)
+endif()
 
 # Console: the GUI thread's load with panes at 30 fps and 1 kHz force data; event latency.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_console.cpp AND TARGET handover_console_app)

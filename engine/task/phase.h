@@ -50,8 +50,6 @@ struct Blackboard {
   Eigen::Vector3d p_world_grasp = Eigen::Vector3d::Zero();  ///< Frozen for the blind approach.
   Eigen::Vector3d p_world_object_pick = Eigen::Vector3d::Zero();
   double pick_yaw_rad = 0.0;
-  /// The pick's height came from touching the object's top (TouchObjectPhase), not the view.
-  bool pick_touched = false;
   bool holding = false;          ///< The gripper holds the object.
   bool human_holds_too = false;  ///< From-human between grip and release: never pull it away.
   std::optional<double> grasp_error_m;  ///< Engine's estimate, tcp to target when closing.

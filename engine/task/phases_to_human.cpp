@@ -53,6 +53,7 @@ constexpr double kTouchPastNearFaceM = 0.07;
 constexpr double kTouchClearanceM = 0.03;
 /// The last part of the way down to the top seen, and as far below it, is slow.
 constexpr double kTouchSlowFromM = 0.015;
+constexpr double kTouchSpeedM_s = 0.003;
 /// A touch this far from the top seen is not the top (another object, the table).
 constexpr double kTouchGateM = 0.02;
 
@@ -73,7 +74,6 @@ class OverObjectPhase : public Phase {
   double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
     ctx.board.p_world_object_pick = in.target->p_world_mean;
-    ctx.board.pick_touched = false;
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     if (!ctx.settings.touch_object_top)
@@ -94,8 +94,8 @@ class OverObjectPhase : public Phase {
 /// grip comes from where the top was touched, not from the table view: between that view
 /// (tool pitched down, 0.4 m above the table) and the pick the arm model's error changes by up
 /// to 8 mm vertically (natural-receiver, wandering-receiver in truth), and every millimetre of
-/// it lands across the pads. Touched next to the pick pose the change is what is left. A
-/// light, slow touch (1 N over the weight-free reading) that no standing object minds.
+/// it lands across the pads. Touched next to the pick pose the change is what is left. Slow
+/// for the last 1.5 cm, and up again on the first step with 1 N over the free reading.
 class TouchObjectPhase : public Phase {
  public:
   const char* name() const override { return "touch-object"; }
@@ -105,7 +105,6 @@ class TouchObjectPhase : public Phase {
     goal_ = T_world_start_;
     goal_.translation().z() -= 2.0 * kTouchClearanceM;  // as far below the top seen as above
     start_fz_ = in.f_ext_world.z();
-    contact_s_ = 0.0;
     rising_ = false;
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
@@ -122,21 +121,22 @@ class TouchObjectPhase : public Phase {
                                                               : PhaseResult::running();
     }
     out.T_world_goal = goal_;
-    // Quick down to just above where the top could be, then slow: a box struck at 2 cm/s
-    // pushes back 29 N within one 4 ms step (SF_force's 25 N), at 4 mm/s a few newtons.
+    // Quick down to just above where the top could be, then slow: the arm's velocity loop
+    // presses on as stiffly as the box is rigid. Struck at 2 cm/s the juice box pushed back
+    // 29 N within one 4 ms step (SF_force's 25 N); at 4 mm/s and a contact confirmed over two
+    // steps, 21.5 N at the peak.
     const double body_above_top_seen_m = in.arm->T_world_tcp.translation().z() -
                                          (T_world_start_.translation().z() - kTouchClearanceM);
-    out.max_speed_m_s = body_above_top_seen_m > kTouchSlowFromM ? 0.02 : 0.004;
-    contact_s_ = in.f_ext_world.z() - start_fz_ > 1.0 ? contact_s_ + in.dt_s : 0.0;
-    if (contact_s_ >= 0.008) {
+    out.max_speed_m_s = body_above_top_seen_m > kTouchSlowFromM ? 0.02 : kTouchSpeedM_s;
+    // One step over 1 N is a contact (the force's noise is 0.02 N; nothing accelerates here).
+    const bool contact = in.f_ext_world.z() - start_fz_ > 1.0;
+    if (contact) {
       const double top_z = in.arm->T_world_tcp.translation().z() - kBodyBelowAxisM;
       const double pick_z = top_z - vision::kGripBelowTopM;
-      if (std::abs(pick_z - ctx.board.p_world_object_pick.z()) <= kTouchGateM) {
+      if (std::abs(pick_z - ctx.board.p_world_object_pick.z()) <= kTouchGateM)
         ctx.board.p_world_object_pick.z() = pick_z;
-        ctx.board.pick_touched = true;
-      }
     }
-    if (contact_s_ >= 0.008 || reached(in.arm->T_world_tcp, goal_, 0.004)) {
+    if (contact || reached(in.arm->T_world_tcp, goal_, 0.004)) {
       // (Reached: nothing there as low as the top could be, the height seen is kept.)
       rising_ = true;
       T_world_up_ = in.arm->T_world_tcp;
@@ -150,7 +150,6 @@ class TouchObjectPhase : public Phase {
   Eigen::Isometry3d T_world_up_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
   double start_fz_ = 0.0;
-  double contact_s_ = 0.0;
   bool rising_ = false;
 };
 
@@ -183,7 +182,7 @@ class ToObjectPhase : public Phase {
   }
 
  private:
-  static constexpr double kStandoffM = 0.15;
+  static constexpr double kStandoffM = 0.10;  // the fingertips 5.5 cm in front of the near face
   double lift_m_ = 0.0;
 };
 
