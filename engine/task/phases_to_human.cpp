@@ -67,6 +67,17 @@ Eigen::Isometry3d overObjectTop(const PhaseContext& ctx) {
   return makePose(R, p);
 }
 
+/// A pose goal near the table object, perception still on it (its track carries on into the
+/// pick; nothing near it is the body).
+void poseNearTableObject(const PhaseContext& ctx, const Eigen::Isometry3d& T_world_goal,
+                         double max_speed_m_s, PhaseCommand& out) {
+  out.perception.goal = perception::Goal::SurfaceObject;
+  out.perception.object_id = ctx.task.object.id;
+  out.motion = PhaseCommand::Motion::Pose;
+  out.T_world_goal = T_world_goal;
+  out.max_speed_m_s = max_speed_m_s;
+}
+
 /// Freezes where the object was seen and goes above it.
 class OverObjectPhase : public Phase {
  public:
@@ -78,11 +89,7 @@ class OverObjectPhase : public Phase {
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     if (!ctx.settings.touch_object_top)
       return PhaseResult::success();
-    out.perception.goal = perception::Goal::SurfaceObject;
-    out.perception.object_id = ctx.task.object.id;
-    out.motion = PhaseCommand::Motion::Pose;
-    out.T_world_goal = overObjectTop(ctx);
-    out.max_speed_m_s = ctx.settings.transport_speed_m_s;
+    poseNearTableObject(ctx, overObjectTop(ctx), ctx.settings.transport_speed_m_s, out);
     // Within 1 cm is near enough: the touch starts 3 cm above the top and the body covers
     // 4.5 cm of it.
     return reached(in.arm->T_world_tcp, out.T_world_goal, 0.01) ? PhaseResult::success()
@@ -90,8 +97,8 @@ class OverObjectPhase : public Phase {
   }
 };
 
-/// Down onto the object's top until it bears on the gripper body, then up again. The height of the
-/// grip comes from where the top was touched, not from the table view: between that view
+/// Down onto the object's top until it bears on the gripper body, then up again. The grip's
+/// height comes from where the top was touched, not from the table view: between that view
 /// (tool pitched down, 0.4 m above the table) and the pick the arm model's error changes by up
 /// to 8 mm vertically (natural-receiver, wandering-receiver in truth), and every millimetre of
 /// it lands across the pads. Touched next to the pick pose the change is what is left. Slow
@@ -110,24 +117,20 @@ class TouchObjectPhase : public Phase {
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     if (!ctx.settings.touch_object_top)
       return PhaseResult::success();
-    out.perception.goal = perception::Goal::SurfaceObject;
-    out.perception.object_id = ctx.task.object.id;
-    out.motion = PhaseCommand::Motion::Pose;
     out.expect_contact = true;
     if (rising_) {  // clear of the top before to-object moves back
-      out.T_world_goal = T_world_up_;
-      out.max_speed_m_s = 0.05;
+      poseNearTableObject(ctx, T_world_up_, 0.05, out);
       return reached(in.arm->T_world_tcp, T_world_up_, 0.005) ? PhaseResult::success()
                                                               : PhaseResult::running();
     }
-    out.T_world_goal = goal_;
     // Quick down to just above where the top could be, then slow: the arm's velocity loop
     // presses on as stiffly as the box is rigid. Struck at 2 cm/s the juice box pushed back
     // 29 N within one 4 ms step (SF_force's 25 N); at 4 mm/s and a contact confirmed over two
     // steps, 21.5 N at the peak.
     const double body_above_top_seen_m = in.arm->T_world_tcp.translation().z() -
                                          (T_world_start_.translation().z() - kTouchClearanceM);
-    out.max_speed_m_s = body_above_top_seen_m > kTouchSlowFromM ? 0.02 : kTouchSpeedM_s;
+    poseNearTableObject(ctx, goal_, body_above_top_seen_m > kTouchSlowFromM ? 0.02 : kTouchSpeedM_s,
+                        out);
     // One step over 1 N is a contact (the force's noise is 0.02 N; nothing accelerates here).
     const bool contact = in.f_ext_world.z() - start_fz_ > 1.0;
     if (contact) {
@@ -166,17 +169,14 @@ class ToObjectPhase : public Phase {
                   : 0.0;  // straight from the table view
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
-    out.perception.goal = perception::Goal::SurfaceObject;
-    out.perception.object_id = ctx.task.object.id;
-    out.motion = PhaseCommand::Motion::Pose;
-    out.max_speed_m_s = ctx.settings.transport_speed_m_s;
-    out.T_world_goal = pickPose(ctx, kStandoffM, lift_m_);
-    // A waypoint only: within 1 cm of it the body is behind the near face, down may begin.
-    if (lift_m_ > 0.0 && reached(in.arm->T_world_tcp, out.T_world_goal, 0.01))
+    // Back at height first, a waypoint only: within 1 cm of it the body is behind the near
+    // face, and down may begin.
+    if (lift_m_ > 0.0 && reached(in.arm->T_world_tcp, pickPose(ctx, kStandoffM, lift_m_), 0.01))
       lift_m_ = 0.0;
+    poseNearTableObject(ctx, pickPose(ctx, kStandoffM, lift_m_), ctx.settings.transport_speed_m_s,
+                        out);
     if (lift_m_ > 0.0)
       return PhaseResult::running();
-    out.T_world_goal = pickPose(ctx, kStandoffM, 0.0);
     return reached(in.arm->T_world_tcp, out.T_world_goal, 0.004) ? PhaseResult::success()
                                                                  : PhaseResult::running();
   }
