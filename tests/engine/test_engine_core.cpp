@@ -237,7 +237,7 @@ class TestEngineCore : public QObject {
       QVERIFY2(std::abs(e_tool->x()) > 0.006, "the control row shows the model's vertical drift");
       return;
     }
-    // Success also says the touch tripped no SF_force (25 N in a phase expecting contact).
+    // Success also says the touch tripped no SF_force (it did at 2 cm/s: 29 N > 25 N).
     QVERIFY2(r.engine.success, json(r).constData());
     QVERIFY2(std::abs(e_tool->x()) < 0.0035, "the grip's height from the touch");
     QVERIFY2(r.final_error_m && *r.final_error_m < 0.005, json(r).constData());
