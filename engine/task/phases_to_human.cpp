@@ -125,8 +125,8 @@ class TouchObjectPhase : public Phase {
     }
     // Quick down to just above where the top could be, then slow: the arm's velocity loop
     // presses on as stiffly as the box is rigid. Struck at 2 cm/s the juice box pushed back
-    // 29 N within one 4 ms step (SF_force's 25 N); at 4 mm/s and a contact confirmed over two
-    // steps, 21.5 N at the peak.
+    // 29 N within one 4 ms step (SF_force's 25 N); at 3 mm/s, up on the first step, 11.3 N at
+    // the peak (4 mm/s with the contact confirmed over two steps: 21.5 N).
     const double body_above_top_seen_m = in.arm->T_world_tcp.translation().z() -
                                          (T_world_start_.translation().z() - kTouchClearanceM);
     poseNearTableObject(ctx, goal_, body_above_top_seen_m > kTouchSlowFromM ? 0.02 : kTouchSpeedM_s,
