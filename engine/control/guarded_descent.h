@@ -46,7 +46,7 @@ struct GuardedDescentSettings {
   bool subtract_baseline = true;
   ContactCriterion contact;
   /// A second way to meet contact, ORed with the first (same baseline, same hold).
-  std::optional<ContactCriterion> or_contact;
+  std::optional<ContactCriterion> or_contact = std::nullopt;
   double hold_s = 0.0;
   HoldComparison hold_comparison = HoldComparison::AtLeast;
   /// Nothing met: the descent ends once the tcp is within these of the goal.
