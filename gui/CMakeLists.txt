@@ -10,10 +10,8 @@ add_library(handover_console_session STATIC
   session/session_config.cpp session/session_config.h
 )
 target_include_directories(handover_console_session PUBLIC ${CMAKE_SOURCE_DIR})
+# handover_episode brings the episode sources (runner/episode_source.h) and vision perception.
 target_link_libraries(handover_console_session PUBLIC handover_episode Qt6::Core Qt6::Gui ${OpenCV_LIBS})
-if(TARGET handover_perception)
-  target_compile_definitions(handover_console_session PRIVATE HANDOVER_HAVE_VISION_PERCEPTION)
-endif()
 
 add_library(handover_console_widgets STATIC
   widgets/plot_widget.cpp widgets/plot_widget.h
@@ -30,6 +28,9 @@ target_link_libraries(handover_console_widgets PUBLIC handover_console_session Q
 
 add_library(handover_console_app STATIC
   app/main_window.cpp app/main_window.h
+  app/window_panes.cpp app/window_panes.h
+  app/window_actions.cpp app/window_actions.h
+  app/window_settings.cpp app/window_settings.h
   app/console_options.cpp app/console_options.h
 )
 target_link_libraries(handover_console_app PUBLIC handover_console_widgets handover_voice)

@@ -9,15 +9,13 @@
 #include <stdexcept>
 
 #include "engine/control/arm_model.h"
+#include "engine/perception/vision_perception.h"
 #include "engine/task/phase_geometry.h"
 #include "engine/task/workcell.h"
 #include "sim/link/sim_robot_link.h"
 #include "sim/link/truth_perception.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/scene_layout.h"
-#ifdef HANDOVER_HAVE_VISION_PERCEPTION
-#include "engine/perception/vision_perception.h"
-#endif
 
 namespace handover::runner {
 namespace {
@@ -96,6 +94,7 @@ struct EpisodeRun::Parts {
   std::unique_ptr<sim::SimWorld> world;
   std::unique_ptr<sim::SimRobotLink> link;
   std::unique_ptr<perception::Perception> perception;
+  const perception::VisionPerception* vision = nullptr;  ///< perception, when it is vision's
   std::unique_ptr<task::Engine> engine;
   EpisodeResult result;
   int steps_per_cycle = 1;
@@ -127,11 +126,9 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
   p.link = std::make_unique<sim::SimRobotLink>(*p.world, link_options);
 
   if (o.perception == PerceptionMode::Vision) {
-#ifdef HANDOVER_HAVE_VISION_PERCEPTION
-    p.perception = std::make_unique<perception::VisionPerception>();
-#else
-    throw std::invalid_argument("--perception vision: this build has no vision perception");
-#endif
+    auto vision = std::make_unique<perception::VisionPerception>();
+    p.vision = vision.get();
+    p.perception = std::move(vision);
   } else {
     p.perception =
         std::make_unique<sim::TruthPerception>(*p.world, *p.link, p.world->seed() ^ 0x7a07ULL);
@@ -170,6 +167,9 @@ RobotLink& EpisodeRun::link() {
 }
 perception::Perception& EpisodeRun::perception() {
   return *parts_->perception;
+}
+const perception::VisionPerception* EpisodeRun::visionPerception() const {
+  return parts_->vision;
 }
 sim::SimWorld& EpisodeRun::world() {
   return *parts_->world;

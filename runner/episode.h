@@ -2,7 +2,8 @@
 // One episode on the simulated workcell: the composition root that wires the simulator behind
 // the engine's seams (SimRobotLink, and perception by vision or by ground truth), runs it in
 // lock-step, and measures what only the simulator knows (true grasp error, contact forces on
-// the human). The headless runner, the tests and the benchmark use it; so will the console.
+// the human). The headless runner, the tests and the benchmark use it; the console drives it
+// through SimEpisodeSource (runner/sim_episode_source.h), one EpisodeSource among others.
 
 #include <QJsonObject>
 #include <cstdint>
@@ -14,6 +15,9 @@
 
 #include "engine/task/engine.h"
 
+namespace handover::perception {
+class VisionPerception;
+}
 namespace handover::sim {
 class SimWorld;
 }
@@ -81,6 +85,9 @@ class EpisodeRun {
   const task::Engine& engine() const;
   RobotLink& link();
   perception::Perception& perception();
+  /// The vision pipeline when the episode perceives by vision (the console draws its masks),
+  /// nullptr with truth perception.
+  const perception::VisionPerception* visionPerception() const;
   sim::SimWorld& world();  ///< The simulator itself: the overview camera, nothing else.
   double now_s() const;
   const task::TaskSpec& task() const;

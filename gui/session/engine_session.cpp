@@ -5,10 +5,6 @@
 #include <stdexcept>
 
 #include "engine/vision/vision_status.h"
-#include "sim/world/sim_world.h"
-#ifdef HANDOVER_HAVE_VISION_PERCEPTION
-#include "engine/perception/vision_perception.h"
-#endif
 
 namespace handover::console {
 namespace {
@@ -37,7 +33,10 @@ std::optional<Eigen::Vector2d> projectWorld(const RgbdFrame& frame,
 }  // namespace
 
 EngineSession::EngineSession(SessionStore& store, QObject* parent)
-    : QObject(parent), store_(store), timer_(new QTimer(this)) {
+    : EngineSession(store, &makeEpisodeSource, parent) {}
+
+EngineSession::EngineSession(SessionStore& store, SourceFactory factory, QObject* parent)
+    : QObject(parent), store_(store), factory_(std::move(factory)), timer_(new QTimer(this)) {
   timer_->setSingleShot(true);
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &EngineSession::slice);
@@ -49,14 +48,16 @@ EngineSession::~EngineSession() {
 }
 
 void EngineSession::start(const SessionConfig& config) {
-  if (run_) {
+  if (source_) {
     emit startFailed(tr("A task is already running: abort it first."));
     return;
   }
   try {
-    auto run = std::make_unique<runner::EpisodeRun>(episodeOptions(config));
-    run->start();
-    run_ = std::move(run);
+    std::unique_ptr<runner::EpisodeSource> source = factory_(config);
+    if (!source)
+      throw std::runtime_error("connection: no episode source for it");
+    source->start();
+    source_ = std::move(source);
   } catch (const std::exception& e) {
     emit startFailed(QString::fromStdString(e.what()));
     return;
@@ -71,13 +72,13 @@ void EngineSession::start(const SessionConfig& config) {
   last_frame_stamp_s_ = -1.0;
   last_overview_sim_s_ = -1e9;
   last_parameters_wall_s_ = last_frames_wall_s_ = -1.0;
-  p_world_tcp_last_ = run_->engine().arm().T_world_tcp.translation();
-  last_cycle_s_ = run_->now_s();
+  p_world_tcp_last_ = source_->engine().arm().T_world_tcp.translation();
+  last_cycle_s_ = source_->now_s();
   pace_wall_s_ = wall_.nsecsElapsed() * 1e-9;
-  pace_sim_s_ = run_->now_s();
-  store_.beginEpisode(task::taskKindName(run_->task().kind));
+  pace_sim_s_ = source_->now_s();
+  store_.beginEpisode(task::taskKindName(source_->task().kind));
   store_.setState(SessionState::Running);
-  for (const task::EngineEvent& e : run_->engine().drainEvents())
+  for (const task::EngineEvent& e : source_->drainEvents())
     store_.pushEvent(e);
   publishParameters();
   publishOverview();
@@ -86,10 +87,10 @@ void EngineSession::start(const SessionConfig& config) {
 }
 
 void EngineSession::shutdown() {
-  if (!run_)
+  if (!source_)
     return;
   timer_->stop();
-  run_->emergencyStop();
+  source_->emergencyStop();
   finishEpisode();
 }
 
@@ -98,16 +99,16 @@ void EngineSession::scheduleNext(double wait_ms) {
 }
 
 void EngineSession::slice() {
-  if (!run_)
+  if (!source_)
     return;
   if (estop_requested_.exchange(false)) {
-    run_->emergencyStop();
+    source_->emergencyStop();
     cycleDone();
     finishEpisode();
     return;
   }
   if (abort_requested_.exchange(false) && !abort_sent_) {
-    run_->engine().cancel();
+    source_->cancel();
     abort_sent_ = true;
     pause_requested_ = false;  // a cancel must run its safe end
   }
@@ -117,7 +118,7 @@ void EngineSession::slice() {
     store_.setState(paused_ ? SessionState::Paused : SessionState::Running);
     // Resume paces from now: the simulation does not race to catch up the paused time.
     pace_wall_s_ = wall_.nsecsElapsed() * 1e-9;
-    pace_sim_s_ = run_->now_s();
+    pace_sim_s_ = source_->now_s();
   }
   if (paused_) {
     // The lock-step simulation is frozen with the robot in it; look for requests now and then.
@@ -125,25 +126,25 @@ void EngineSession::slice() {
     return;
   }
   const double slice_start = wall_.nsecsElapsed() * 1e-9;
-  const double period = run_->engine().settings().control_period_s;
+  const double period = source_->engine().settings().control_period_s;
   bool more = true;
   while (more) {
     const double wall_s = wall_.nsecsElapsed() * 1e-9;
     if (config_.speed > 0.0) {
       const double sim_due = pace_sim_s_ + (wall_s - pace_wall_s_) * config_.speed;
-      if (run_->now_s() + period > sim_due) {
-        scheduleNext((run_->now_s() + period - sim_due) / config_.speed * 1e3);
+      if (source_->now_s() + period > sim_due) {
+        scheduleNext((source_->now_s() + period - sim_due) / config_.speed * 1e3);
         return;
       }
       // Far behind (a slow vision frame, a busy machine): drop the backlog rather than race.
-      if (sim_due - run_->now_s() > 0.25) {
+      if (sim_due - source_->now_s() > 0.25) {
         pace_wall_s_ = wall_s;
-        pace_sim_s_ = run_->now_s();
+        pace_sim_s_ = source_->now_s();
       }
     }
     if (wall_s - slice_start > kSliceBudgetS)
       break;
-    more = run_->step();
+    more = source_->step();
     cycleDone();
     if (estop_requested_.load())
       break;
@@ -156,7 +157,7 @@ void EngineSession::slice() {
 }
 
 void EngineSession::cycleDone() {
-  const task::Engine& engine = run_->engine();
+  const task::Engine& engine = source_->engine();
   const task::EngineTelemetry& t = engine.telemetry();
   const double dt = std::max(1e-6, t.stamp_s - last_cycle_s_);
   last_cycle_s_ = t.stamp_s;
@@ -175,7 +176,7 @@ void EngineSession::cycleDone() {
     s.wrench[i] = static_cast<float>(t.f_ext_world[i]);
   s.force_limit_n = static_cast<float>(engine.verdict().force_limit_n);
   store_.pushSample(s);
-  for (const task::EngineEvent& e : run_->engine().drainEvents())
+  for (const task::EngineEvent& e : source_->drainEvents())
     store_.pushEvent(e);
 
   const double wall_s = wall_.nsecsElapsed() * 1e-9;
@@ -190,12 +191,12 @@ void EngineSession::cycleDone() {
     publishFrames();
   }
   if (config_.overview_hz > 0.0 &&
-      run_->now_s() - last_overview_sim_s_ >= 1.0 / config_.overview_hz)
+      source_->now_s() - last_overview_sim_s_ >= 1.0 / config_.overview_hz)
     publishOverview();
 }
 
 void EngineSession::publishParameters() {
-  const task::Engine& engine = run_->engine();
+  const task::Engine& engine = source_->engine();
   const task::EngineTelemetry& t = engine.telemetry();
   const task::TargetView& target = engine.target();
   const safety::SafetyVerdict& v = engine.verdict();
@@ -204,7 +205,7 @@ void EngineSession::publishParameters() {
   p = {};
   p.stamp_s = t.stamp_s;
   p.phase = engine.phaseName();
-  const task::TaskSpec& spec = run_->task();
+  const task::TaskSpec& spec = source_->task();
   p.task = std::string(task::taskKindName(spec.kind)) + " · " + spec.object.name +
            (spec.kind == task::TaskKind::FromHuman ? " → " + spec.place.name : std::string());
   p.target_seen = t.target_seen;
@@ -247,7 +248,7 @@ void EngineSession::publishParameters() {
 }
 
 void EngineSession::publishFrames() {
-  const task::Engine& engine = run_->engine();
+  const task::Engine& engine = source_->engine();
   const RgbdFrame& frame = engine.lastFrame();
   if (frame.bgr.empty())
     return;
@@ -257,25 +258,23 @@ void EngineSession::publishFrames() {
                    frame.stamp_s);
   ProcessedOverlay overlay;
   overlay.percept = engine.lastPercept();
-#ifdef HANDOVER_HAVE_VISION_PERCEPTION
-  overlay.vision = dynamic_cast<const perception::VisionPerception*>(&run_->perception());
-#endif
+  const runner::VisionDetections detections = source_->visionDetections();
+  overlay.wrist = detections.wrist;
+  overlay.surface = detections.surface;
   if (const auto& hand = engine.target().p_world_skeleton_hand)
     overlay.p_camera_hand = frame.T_world_camera.inverse() * *hand;
   overlay.zone0_radius_m = engine.settings().zones.zones[0].max_error_m;
   overlay.object_label = QStringLiteral("%1 %2")
-                             .arg(run_->task().object.id)
-                             .arg(QString::fromStdString(run_->task().object.name));
+                             .arg(source_->task().object.id)
+                             .arg(QString::fromStdString(source_->task().object.name));
   store_.setPane(Pane::Processed, drawProcessedView(frame, overlay, processed_ws_, processed_pool_),
                  frame.stamp_s);
 }
 
 void EngineSession::publishOverview() {
-  last_overview_sim_s_ = run_->now_s();
-  try {
-    run_->world().renderOverview(overview_frame_);
-  } catch (const std::exception&) {
-    config_.overview_hz = 0.0;  // no renderer here: the pane keeps its placeholder
+  last_overview_sim_s_ = source_->now_s();
+  if (!source_->renderOverview(overview_frame_)) {
+    config_.overview_hz = 0.0;  // no overview camera here: the pane keeps its placeholder
     return;
   }
   store_.setPane(Pane::Overview, bgrToRgbImage(overview_frame_.bgr, overview_pool_),
@@ -283,29 +282,27 @@ void EngineSession::publishOverview() {
 }
 
 void EngineSession::finishEpisode() {
-  if (!run_)
+  if (!source_)
     return;
   publishParameters();
-  RobotState before, after;
-  const bool have_before = run_->link().readState(before);
-  runner::EpisodeResult result = run_->finish();
-  const bool have_after = run_->link().readState(after);
+  const runner::EpisodeEnd end = source_->finish();
   SessionOutcome o;
-  o.success = result.engine.success;
-  o.failure = result.engine.failure;
-  o.detail = result.engine.detail;
-  o.duration_s = result.engine.duration_s;
-  o.ended_s = result.engine.started_s + result.engine.duration_s;
-  o.final_error_m = result.final_error_m;
-  o.phase_durations_s = result.engine.phase_durations_s;
-  if (have_before && have_after)
+  o.success = end.engine.success;
+  o.failure = end.engine.failure;
+  o.detail = end.engine.detail;
+  o.duration_s = end.engine.duration_s;
+  o.ended_s = end.engine.started_s + end.engine.duration_s;
+  o.final_error_m = end.final_error_m;
+  o.phase_durations_s = end.engine.phase_durations_s;
+  if (end.state_at_end && end.state_settled)
     o.tcp_drift_after_end_m =
-        (after.T_world_tcp.translation() - before.T_world_tcp.translation()).norm();
-  for (const task::EngineEvent& e : run_->engine().drainEvents())
+        (end.state_settled->T_world_tcp.translation() - end.state_at_end->T_world_tcp.translation())
+            .norm();
+  for (const task::EngineEvent& e : source_->drainEvents())
     store_.pushEvent(e);
   store_.setOutcome(o);
   store_.setState(SessionState::Finished);
-  run_.reset();
+  source_.reset();
   running_ = false;
   timer_->stop();
   emit episodeFinished(o.success, QString::fromStdString(o.failure));

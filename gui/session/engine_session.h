@@ -1,7 +1,8 @@
 #pragma once
-// The engine's worker: lives on its own QThread, steps one episode (runner::EpisodeRun) at the
-// pace the operator chose, and writes what the console shows into the SessionStore. It never
-// waits for the GUI: a frozen window costs it nothing (the store only overwrites).
+// The engine's worker: lives on its own QThread, steps one episode from an episode source
+// (runner::EpisodeSource: the embedded simulation, later a robot over TCP) at the pace the
+// operator chose, and writes what the console shows into the SessionStore. It never waits for
+// the GUI: a frozen window costs it nothing (the store only overwrites).
 //
 // Lifecycle (BehaviorTree.CPP-like): start() → running ⇄ paused → finished (success, failure,
 // abort or emergency stop) → start() again. Pause, abort and emergency stop are atomic requests
@@ -12,6 +13,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <functional>
 #include <memory>
 
 #include "gui/session/frame_views.h"
@@ -26,7 +28,15 @@ class EngineSession : public QObject {
   Q_OBJECT
 
  public:
+  /// Makes the source a configuration names (not started); throws std::invalid_argument
+  /// naming the field it cannot run with.
+  using SourceFactory =
+      std::function<std::unique_ptr<runner::EpisodeSource>(const SessionConfig& config)>;
+
+  /// Episodes from makeEpisodeSource (the connection the operator chose).
   explicit EngineSession(SessionStore& store, QObject* parent = nullptr);
+  /// Episodes from `factory` (tests drive the session on a scripted source).
+  EngineSession(SessionStore& store, SourceFactory factory, QObject* parent = nullptr);
   ~EngineSession() override;
 
   // Any thread.
@@ -37,8 +47,9 @@ class EngineSession : public QObject {
   bool running() const { return running_.load(); }
 
  public slots:
-  /// Builds the episode (the worker's thread renders and simulates, so it is built there) and
-  /// runs it. Bad configurations emit startFailed with a message naming what is wrong.
+  /// Builds the episode's source (on the worker's thread: a simulation renders and simulates
+  /// where it was built) and runs it. Bad configurations emit startFailed with a message naming
+  /// what is wrong.
   void start(const handover::console::SessionConfig& config);
   /// Ends the episode at once (window closing): a protective stop, no safe end.
   void shutdown();
@@ -58,8 +69,9 @@ class EngineSession : public QObject {
   void scheduleNext(double wait_ms);
 
   SessionStore& store_;
+  SourceFactory factory_;
   QTimer* timer_ = nullptr;
-  std::unique_ptr<runner::EpisodeRun> run_;
+  std::unique_ptr<runner::EpisodeSource> source_;
   SessionConfig config_;
   std::atomic<bool> pause_requested_{false}, abort_requested_{false}, estop_requested_{false};
   std::atomic<bool> running_{false};

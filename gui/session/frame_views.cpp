@@ -11,8 +11,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/perception/perception.h"
-#include "engine/perception/vision_perception.h"
+#include "engine/vision/surface/surface_detection.h"
 #include "engine/vision/vision_status.h"
+#include "engine/vision/wrist/wrist_model_detector.h"
 
 namespace handover::console {
 
@@ -202,10 +203,8 @@ QImage drawProcessedView(const RgbdFrame& frame, const ProcessedOverlay& overlay
     view.setTo(cv::Scalar::all(0));
   }
   const perception::Percept* percept = overlay.percept;
-  const vision::WristDetection* wrist =
-      overlay.vision != nullptr ? overlay.vision->wristDetection() : nullptr;
-  const vision::SurfaceDetection* surface =
-      overlay.vision != nullptr ? overlay.vision->surfaceDetection() : nullptr;
+  const vision::WristDetection* wrist = overlay.wrist;
+  const vision::SurfaceDetection* surface = overlay.surface;
   if (surface != nullptr && !surface->found())
     surface = nullptr;
   if (wrist != nullptr) {

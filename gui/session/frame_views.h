@@ -17,8 +17,11 @@
 
 namespace handover::perception {
 struct Percept;
-class VisionPerception;
 }  // namespace handover::perception
+namespace handover::vision {
+struct WristDetection;
+struct SurfaceDetection;
+}  // namespace handover::vision
 
 namespace handover::console {
 
@@ -58,9 +61,10 @@ QImage depthToColourImage(const cv::Mat& depth_m, double near_m, double far_m, I
 /// What the processed view shows besides the frame (001 Fig. 10).
 struct ProcessedOverlay {
   const perception::Percept* percept = nullptr;  ///< nullptr: nothing perceived yet.
-  /// The vision pipeline's last results (masks, grasp area, surface hit); nullptr in truth
-  /// perception, which has only points.
-  const perception::VisionPerception* vision = nullptr;
+  /// The vision pipeline's last results: the wrist model's masks and grasp area, the surface
+  /// detector's hit (drawn only when found). nullptr in truth perception, which has only points.
+  const vision::WristDetection* wrist = nullptr;
+  const vision::SurfaceDetection* surface = nullptr;
   std::optional<Eigen::Vector3d> p_camera_hand;  ///< The body tracker's hand, camera frame.
   double zone0_radius_m = 0.02;                  ///< 000 §3C: zone 0 is |error| < 2 cm.
   QString object_label;  ///< The task object's name, written beside its outline or point.

@@ -2,12 +2,11 @@
 
 #include <stdexcept>
 
+#include "runner/sim_episode_source.h"
+
 namespace handover::console {
 
 runner::EpisodeOptions episodeOptions(const SessionConfig& c) {
-  if (c.connection == Connection::RobotOverTcp)
-    throw std::invalid_argument(
-        "connection: a robot over TCP is not available in this version (embedded simulation only)");
   if (c.speed < 0.0)
     throw std::invalid_argument("speed: must be 0 (as fast as possible) or positive");
   runner::EpisodeOptions o;
@@ -22,6 +21,17 @@ runner::EpisodeOptions episodeOptions(const SessionConfig& c) {
   if (!c.place.isEmpty())
     o.place = c.place.toStdString();
   return o;
+}
+
+std::unique_ptr<runner::EpisodeSource> makeEpisodeSource(const SessionConfig& c) {
+  switch (c.connection) {
+    case Connection::EmbeddedSimulation:
+      return std::make_unique<runner::SimEpisodeSource>(episodeOptions(c));
+    case Connection::RobotOverTcp:
+      break;
+  }
+  throw std::invalid_argument(
+      "connection: a robot over TCP is not available in this version (embedded simulation only)");
 }
 
 }  // namespace handover::console

@@ -4,9 +4,11 @@
 
 #include <QString>
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "runner/episode.h"
+#include "runner/episode_source.h"
 
 namespace handover::console {
 
@@ -32,7 +34,12 @@ struct SessionConfig {
 };
 
 /// The episode options for the embedded simulation; throws std::invalid_argument naming the
-/// field when the configuration cannot run (a robot over TCP is not available yet).
+/// field when the configuration cannot run.
 runner::EpisodeOptions episodeOptions(const SessionConfig& config);
+
+/// The episode source the configuration's connection names, not yet started: the embedded
+/// simulation (runner::SimEpisodeSource). Throws std::invalid_argument naming the field when
+/// the configuration cannot run (a robot over TCP is not available yet: issue 19).
+std::unique_ptr<runner::EpisodeSource> makeEpisodeSource(const SessionConfig& config);
 
 }  // namespace handover::console

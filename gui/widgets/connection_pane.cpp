@@ -14,7 +14,7 @@
 #include <exception>
 #include <limits>
 
-#include "sim/scenario/scenario.h"
+#include "runner/scenario_catalogue.h"
 
 namespace handover::console {
 namespace {
@@ -34,7 +34,7 @@ ConnectionPane::ConnectionPane(QWidget* parent) : QWidget(parent) {
   scenario_ = new QComboBox(sim_box);
   std::vector<std::string> names;
   try {
-    names = sim::scenarioNames();
+    names = runner::scenarioNames();
   } catch (const std::exception&) {
     // No scenario folder: the list stays empty and the description says so below.
   }
@@ -114,14 +114,12 @@ void ConnectionPane::showScenario(const QString& name_or_path) {
     return;
   }
   try {
-    const sim::Scenario s = sim::loadScenario(name_or_path.toStdString());
+    const runner::ScenarioSummary s = runner::scenarioSummary(name_or_path.toStdString());
     scenario_ok_ = true;
     description_->setStyleSheet(QString());
-    const std::string_view task = sim::taskName(s.task);
     const QString details =
         tr("%1, object %2, seed %3; expected: %4")
-            .arg(QString::fromUtf8(task.data(), static_cast<qsizetype>(task.size())),
-                 QString::fromStdString(s.object))
+            .arg(QString::fromStdString(s.task), QString::fromStdString(s.object))
             .arg(s.seed)
             .arg(QString::fromStdString(s.expected_outcome));
     description_->setText(s.description.empty()
@@ -129,7 +127,7 @@ void ConnectionPane::showScenario(const QString& name_or_path) {
                               : tr("%1\n%2").arg(QString::fromStdString(s.description), details));
     seed_->setSpecialValueText(tr("scenario's (%1)").arg(s.seed));
   } catch (const std::exception& e) {
-    // sim::ScenarioError names file and field; any other failure is shown the same way.
+    // The catalogue's error names file and field; any other failure is shown the same way.
     scenario_ok_ = false;
     description_->setStyleSheet(QStringLiteral("color: #b00020;"));
     description_->setText(tr("Cannot read this scenario: %1").arg(QString::fromUtf8(e.what())));

@@ -319,11 +319,13 @@ void TestConsoleFrameViews::processedViewTintsTheTrueHandAndObject() {
 
   ProcessedOverlay overlay;
   overlay.percept = &percept;
-  overlay.vision = &vision;
+  overlay.wrist = vision.wristDetection();
+  overlay.surface = vision.surfaceDetection();
   ProcessedViewWorkspace ws;
   ImagePool pool;
   const QImage with_masks = drawProcessedView(view.frame, overlay, ws, pool);
-  overlay.vision = nullptr;  // the same view as truth perception would draw it: no masks
+  overlay.wrist = nullptr;  // the same view as truth perception would draw it: no masks
+  overlay.surface = nullptr;
   const QImage without = drawProcessedView(view.frame, overlay, ws, pool);
 
   const cv::Mat1b true_hand = view.maskOf(sim::SceneLabel::Hand);
@@ -399,7 +401,8 @@ void TestConsoleFrameViews::processedViewOutlinesTheSurfaceObject() {
   QCOMPARE(hit->object_id, 5);
   ProcessedOverlay overlay;
   overlay.percept = percept;
-  overlay.vision = &vision;
+  overlay.wrist = vision.wristDetection();
+  overlay.surface = vision.surfaceDetection();
   overlay.object_label = QStringLiteral("cereal box");
   ProcessedViewWorkspace ws;
   ImagePool pool;
