@@ -1,7 +1,8 @@
 #pragma once
-// The console's window: lays the panes out in docks around the camera panes, owns the engine's
-// worker thread, and moves data from the store to the panes on one coalescing timer (≤ 30 Hz).
-// It holds no logic of its own beyond wiring: every pane is a self-contained widget.
+// The console's window: owns the engine's worker thread and moves data from the store to the
+// panes on one coalescing timer (≤ 30 Hz). It holds no logic of its own beyond wiring: every
+// pane is a self-contained widget, their layout is window_panes.h, the toolbar and menus
+// window_actions.h, what is kept between runs window_settings.h.
 
 #include <QMainWindow>
 #include <QPointer>
@@ -11,27 +12,18 @@
 
 #include "engine/task/workcell.h"
 #include "gui/app/console_options.h"
+#include "gui/app/window_actions.h"
+#include "gui/app/window_panes.h"
 #include "gui/session/session_store.h"
 #include "voice/voice.h"
 
 class QAction;
-class QLabel;
-class QMenu;
 class QSettings;
 class QTimer;
 
 namespace handover::console {
 
-class CameraPane;
-class ConnectionPane;
 class EngineSession;
-class ForcePlot;
-class LogPane;
-class ParametersPane;
-class PhaseStrip;
-class TaskPanel;
-class TrackingErrorPlot;
-struct TaskChoice;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -57,16 +49,16 @@ class MainWindow : public QMainWindow {
   const std::vector<qint64>& eventLatenciesNs() const { return event_latencies_ns_; }
 
   // The panes, for tests.
-  TaskPanel* taskPanel() const { return task_panel_; }
-  ConnectionPane* connectionPane() const { return connection_; }
-  ParametersPane* parametersPane() const { return parameters_; }
-  PhaseStrip* phaseStrip() const { return phases_; }
-  LogPane* logPane() const { return log_; }
-  TrackingErrorPlot* trackingErrorPlot() const { return error_plot_; }
-  ForcePlot* forcePlot() const { return force_plot_; }
-  CameraPane* cameraPane(Pane pane) const { return cameras_[static_cast<int>(pane)]; }
-  QAction* emergencyStopAction() const { return estop_action_; }
-  QAction* muteAction() const { return mute_action_; }
+  TaskPanel* taskPanel() const { return panes_.task; }
+  ConnectionPane* connectionPane() const { return panes_.connection; }
+  ParametersPane* parametersPane() const { return panes_.parameters; }
+  PhaseStrip* phaseStrip() const { return panes_.phases; }
+  LogPane* logPane() const { return panes_.log; }
+  TrackingErrorPlot* trackingErrorPlot() const { return panes_.error_plot; }
+  ForcePlot* forcePlot() const { return panes_.force_plot; }
+  CameraPane* cameraPane(Pane pane) const { return panes_.cameras[static_cast<int>(pane)]; }
+  QAction* emergencyStopAction() const { return actions_.emergency_stop; }
+  QAction* muteAction() const { return actions_.mute; }
   voice::Voice& voice() { return *voice_; }
   /// The store the worker writes (benchmarks feed it directly).
   SessionStore& store() { return store_; }
@@ -83,10 +75,9 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void buildPanes();
-  void buildActions();
-  void buildVoiceMenu(QMenu* menu);
-  void restoreLayout();
+  void connectPanes();
+  /// The saved and command-line choices into the panes (a bad object or place is refused).
+  void restoreChoices();
   void saveLayout();
   void showMessage(const QString& text, bool error);
   void onStartFailed(const QString& message);
@@ -105,18 +96,8 @@ class MainWindow : public QMainWindow {
   QString choice_error_;  ///< The command line asked for an object or place that does not exist.
 
   QTimer* refresh_timer_ = nullptr;
-  TaskPanel* task_panel_ = nullptr;
-  ConnectionPane* connection_ = nullptr;
-  ParametersPane* parameters_ = nullptr;
-  PhaseStrip* phases_ = nullptr;
-  LogPane* log_ = nullptr;
-  TrackingErrorPlot* error_plot_ = nullptr;
-  ForcePlot* force_plot_ = nullptr;
-  std::array<CameraPane*, kPaneCount> cameras_{};
-  QLabel* message_bar_ = nullptr;
-  QLabel* state_label_ = nullptr;
-  QAction* estop_action_ = nullptr;
-  QAction* mute_action_ = nullptr;
+  WindowPanes panes_;
+  WindowActions actions_;
   voice::Voice* voice_ = nullptr;
 };
 
