@@ -1,11 +1,12 @@
 #pragma once
 // A task phase with an explicit lifecycle (BehaviorTree.CPP's StatefulActionNode): onStart when
-// entered, onRunning every control cycle until it returns Success or Failure, onHalted when it
-// is left for any reason (done, time-out, cancel, safety trip). A phase never sees the robot:
-// it reads PhaseInputs and writes a PhaseCommand, which the engine passes through the safety
-// guard — so no phase can bypass the monitors.
+// entered, onRunning every control cycle until it returns Success, Failure or Retry, onHalted
+// when it is left for any reason (done, time-out, cancel, safety trip, link loss). A phase never
+// sees the robot: it reads PhaseInputs and writes a PhaseCommand, which the engine passes through
+// the safety guard — so no phase can bypass the monitors.
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -93,20 +94,28 @@ struct PhaseCommand {
   bool retreat = false;         ///< Moving away from the human (allowed after a trip).
 };
 
+/// A phase of the flow being built, by position: what a retry goes back to. Handed out by
+/// PhaseList::add, so it names a phase that exists and comes before every phase added after it.
+struct PhaseRef {
+  std::size_t index = 0;
+  friend bool operator==(PhaseRef, PhaseRef) = default;
+};
+
 struct PhaseResult {
-  /// Retry: go back to the earlier phase `failure` names (the hand moved away during the
-  /// approach: track it again) — a careful robot tries again before it gives up.
+  /// Retry: go back to the earlier phase `retry_to` (the hand moved away during the approach:
+  /// track it again) — a careful robot tries again before it gives up.
   enum class Status { Running, Success, Failure, Retry };
   Status status = Status::Running;
-  std::string failure;  ///< DESIGN.md outcome name on Failure.
-  std::string detail;   ///< Human-readable why.
+  std::string failure;               ///< DESIGN.md outcome name on Failure.
+  std::string detail;                ///< Human-readable why.
+  std::optional<PhaseRef> retry_to;  ///< On Retry.
   static PhaseResult running() { return {}; }
-  static PhaseResult success() { return {Status::Success, {}, {}}; }
+  static PhaseResult success() { return {Status::Success, {}, {}, {}}; }
   static PhaseResult failed(std::string failure, std::string detail) {
-    return {Status::Failure, std::move(failure), std::move(detail)};
+    return {Status::Failure, std::move(failure), std::move(detail), {}};
   }
-  static PhaseResult retry(std::string phase, std::string detail) {
-    return {Status::Retry, std::move(phase), std::move(detail)};
+  static PhaseResult retry(PhaseRef phase, std::string detail) {
+    return {Status::Retry, {}, std::move(detail), phase};
   }
 };
 
@@ -129,7 +138,11 @@ class Phase {
   virtual const char* timeoutFailure() const { return "timeout"; }
   virtual void onStart(PhaseContext&, const PhaseInputs&) {}
   virtual PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) = 0;
+  /// Ends the phase, whatever ended it: success, failure, retry, time-out, cancel, a safety
+  /// trip, the link lost, the emergency stop (PhaseRunner calls it on every exit).
   virtual void onHalted(PhaseContext&) {}
+  /// The earlier phase this one may go back to, if any (checked when the flow is built).
+  virtual std::optional<PhaseRef> retryTarget() const { return std::nullopt; }
 };
 
 }  // namespace handover::task

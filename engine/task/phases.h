@@ -2,13 +2,35 @@
 // The two flows of 000 Fig. 3 as phase sequences, and the phases that end an episode safely.
 
 #include <memory>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "engine/task/phase.h"
 
 namespace handover::task {
 
-using PhaseList = std::vector<std::unique_ptr<Phase>>;
+/// One flow's phases in order. A retry target is a PhaseRef that add() handed out, so it
+/// always names an earlier phase of the same flow: a mistyped target cannot compile, and
+/// check() proves the rest when the flow is built.
+class PhaseList {
+ public:
+  template <class P, class... Args>
+  PhaseRef add(Args&&... args) {
+    phases_.push_back(std::make_unique<P>(std::forward<Args>(args)...));
+    return PhaseRef{phases_.size() - 1};
+  }
+  std::size_t size() const { return phases_.size(); }
+  bool empty() const { return phases_.empty(); }
+  Phase& operator[](std::size_t i) const { return *phases_[i]; }
+  auto begin() const { return phases_.begin(); }
+  auto end() const { return phases_.end(); }
+  /// Throws std::logic_error naming the phase whose retry target is not an earlier phase.
+  const PhaseList& check() const;
+
+ private:
+  std::vector<std::unique_ptr<Phase>> phases_;
+};
 
 /// From the human (000 Fig. 3, right): find the carried object, track it at a safety distance
 /// until the hand is stable, approach, close, interact until the human lets go, carry to the

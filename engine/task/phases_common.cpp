@@ -1,11 +1,23 @@
 #include "engine/task/phases_common.h"
 
 #include <algorithm>
+#include <string>
 
 #include "engine/control/servo.h"
 #include "engine/control/step_zones.h"
+#include "engine/task/phases.h"
 
 namespace handover::task {
+
+const PhaseList& PhaseList::check() const {
+  for (std::size_t i = 0; i < phases_.size(); ++i) {
+    const std::optional<PhaseRef> back = phases_[i]->retryTarget();
+    if (back && back->index >= i)
+      throw std::logic_error(std::string("phase ") + phases_[i]->name() +
+                             " retries to a phase that does not come before it");
+  }
+  return *this;
+}
 
 double tcpSpeed(const PhaseInputs& in) {
   return (in.arm->J_world_tcp * in.state->qd).head<3>().norm();
@@ -268,7 +280,7 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   if (control::graspOutcome(in.state->gripper_width_m, 0.0, 0.0) == control::GraspOutcome::Fist) {
     // 003 §IV-C: a fist is a failed handoff. The object moved away (a jerk of the hand): look
     // for it again rather than give up at once.
-    return retry_phase_ ? PhaseResult::retry(retry_phase_, "the fingers closed on nothing")
+    return retry_phase_ ? PhaseResult::retry(*retry_phase_, "the fingers closed on nothing")
                         : PhaseResult::failed("dropped", "the fingers closed on nothing");
   }
   ctx.board.holding = true;

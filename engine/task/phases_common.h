@@ -64,7 +64,7 @@ class TrackPhase : public Phase {
  public:
   /// find_phase: where to look again when the target is lost.
   TrackPhase(const char* name, const char* announcement, perception::Goal goal, GoalOffset offset,
-             const char* find_phase)
+             PhaseRef find_phase)
       : name_(name),
         announcement_(announcement),
         goal_(goal),
@@ -75,13 +75,14 @@ class TrackPhase : public Phase {
   double timeout_s(const PhaseTimeouts& t) const override { return t.track_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+  std::optional<PhaseRef> retryTarget() const override { return find_phase_; }
 
  private:
   const char* name_;
   const char* announcement_;
   perception::Goal goal_;
   GoalOffset offset_;
-  const char* find_phase_;
+  PhaseRef find_phase_;
   control::HandStability stability_;
   double last_stamp_s_ = -1.0;
   int centred_cycles_ = 0;
@@ -94,19 +95,20 @@ class ApproachPhase : public Phase {
  public:
   /// track_phase: where to go back when the hand moved during the approach.
   ApproachPhase(const char* name, perception::Goal goal, GoalOffset offset, bool to_palm,
-                const char* track_phase)
+                PhaseRef track_phase)
       : name_(name), goal_(goal), offset_(offset), to_palm_(to_palm), track_phase_(track_phase) {}
   const char* name() const override { return name_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+  std::optional<PhaseRef> retryTarget() const override { return track_phase_; }
 
  private:
   const char* name_;
   perception::Goal goal_;
   GoalOffset offset_;
   bool to_palm_;
-  const char* track_phase_;
+  PhaseRef track_phase_;
   control::CloseTrigger trigger_;
   std::optional<Eigen::Vector3d> p_world_skeleton_start_;
   /// Onto a palm tracked from below the over-palm height (to-human tracks it from beside, level
@@ -127,18 +129,19 @@ class ApproachPhase : public Phase {
 /// Closes on the object and checks that something is held (003 §IV-C: a fist is a failure).
 class ClosePhase : public Phase {
  public:
-  /// retry_phase: where to go back when the fingers close on nothing (nullptr: fail).
-  ClosePhase(bool human_holds, perception::Goal goal, const char* retry_phase)
+  /// retry_phase: where to go back when the fingers close on nothing (none: fail).
+  ClosePhase(bool human_holds, perception::Goal goal, std::optional<PhaseRef> retry_phase)
       : human_holds_(human_holds), goal_(goal), retry_phase_(retry_phase) {}
   const char* name() const override { return "close"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.grasp_s; }
   const char* timeoutFailure() const override { return "dropped"; }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+  std::optional<PhaseRef> retryTarget() const override { return retry_phase_; }
 
  private:
   bool human_holds_;
   perception::Goal goal_;
-  const char* retry_phase_;
+  std::optional<PhaseRef> retry_phase_;
 };
 
 /// Moves the tcp to a pose computed on entry.

@@ -143,26 +143,24 @@ Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {
 PhaseList fromHumanPhases() {
   PhaseList phases;
   // Home faces the person: raising from it is a move in front of the human.
-  phases.push_back(
-      std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<FindTargetPhase>("find-object", announce::kHoldObjectOut,
-                                                     perception::Goal::CarriedObject, &watchPose));
-  phases.push_back(std::make_unique<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
-                                                perception::Goal::CarriedObject, &gripOffset,
-                                                "find-object"));
-  phases.push_back(std::make_unique<ApproachPhase>("approach", perception::Goal::CarriedObject,
-                                                   &gripOffset, false, "track-object"));
-  phases.push_back(
-      std::make_unique<ClosePhase>(true, perception::Goal::CarriedObject, "track-object"));
-  phases.push_back(std::make_unique<WaitReleasePhase>());
-  phases.push_back(std::make_unique<MovePhase>("lift", nullptr, &liftBack, 0.15,
-                                               MovePhase::kRetreat | MovePhase::kNearHuman));
-  phases.push_back(
-      std::make_unique<MovePhase>("carry", announce::kPuttingItAway, &overPlace, 0.25));
-  phases.push_back(std::make_unique<PutDownPhase>());
-  phases.push_back(std::make_unique<ReleasePhase>(nullptr, false));
-  phases.push_back(std::make_unique<MovePhase>("clear", nullptr, &upFromPlace, 0.15));
-  phases.push_back(std::make_unique<MovePhase>("home", announce::kGoingHome, &homePose, 0.25));
+  phases.add<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman);
+  const PhaseRef find = phases.add<FindTargetPhase>("find-object", announce::kHoldObjectOut,
+                                                    perception::Goal::CarriedObject, &watchPose);
+  const PhaseRef track =
+      phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
+                             perception::Goal::CarriedObject, &gripOffset, find);
+  phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false,
+                            track);
+  phases.add<ClosePhase>(true, perception::Goal::CarriedObject, track);
+  phases.add<WaitReleasePhase>();
+  phases.add<MovePhase>("lift", nullptr, &liftBack, 0.15,
+                        MovePhase::kRetreat | MovePhase::kNearHuman);
+  phases.add<MovePhase>("carry", announce::kPuttingItAway, &overPlace, 0.25);
+  phases.add<PutDownPhase>();
+  phases.add<ReleasePhase>(nullptr, false);
+  phases.add<MovePhase>("clear", nullptr, &upFromPlace, 0.15);
+  phases.add<MovePhase>("home", announce::kGoingHome, &homePose, 0.25);
+  phases.check();
   return phases;
 }
 

@@ -65,12 +65,13 @@ Eigen::Isometry3d backAway(const PhaseContext& ctx, const PhaseInputs& in) {
 
 PhaseList safeEndPhases() {
   PhaseList phases;
-  phases.push_back(std::make_unique<StopPhase>());
-  phases.push_back(std::make_unique<LetGoIfSharedPhase>());
+  phases.add<StopPhase>();
+  phases.add<LetGoIfSharedPhase>();
   // It stays backed away: after a trip only motion away from the human passes the guard, and
   // the way home is down and toward the table. The operator sends it home once it is clear.
-  phases.push_back(std::make_unique<MovePhase>("back-away", nullptr, &backAway, 0.08,
-                                               MovePhase::kRetreat | MovePhase::kNearHuman));
+  phases.add<MovePhase>("back-away", nullptr, &backAway, 0.08,
+                        MovePhase::kRetreat | MovePhase::kNearHuman);
+  phases.check();
   return phases;
 }
 

@@ -355,33 +355,34 @@ Eigen::Isometry3d backOff(const PhaseContext&, const PhaseInputs& in) {
 PhaseList toHumanPhases() {
   PhaseList phases;
   // Home faces the person: raising from it is a move in front of the human.
-  phases.push_back(
-      std::make_unique<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<FindTargetPhase>("find-object", announce::kLookingForObject,
-                                                     perception::Goal::SurfaceObject, &tableView));
-  phases.push_back(std::make_unique<OverObjectPhase>());
-  phases.push_back(std::make_unique<TouchObjectPhase>());
-  phases.push_back(std::make_unique<ToObjectPhase>());
-  phases.push_back(std::make_unique<SurfaceGraspApproachPhase>());
-  phases.push_back(std::make_unique<ClosePhase>(false, perception::Goal::SurfaceObject, nullptr));
-  phases.push_back(std::make_unique<MovePhase>("lift", announce::kBringingIt, &liftObject, 0.15));
+  phases.add<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman);
+  phases.add<FindTargetPhase>("find-object", announce::kLookingForObject,
+                              perception::Goal::SurfaceObject, &tableView);
+  phases.add<OverObjectPhase>();
+  phases.add<TouchObjectPhase>();
+  phases.add<ToObjectPhase>();
+  phases.add<SurfaceGraspApproachPhase>();
+  phases.add<ClosePhase>(false, perception::Goal::SurfaceObject, std::nullopt);
+  phases.add<MovePhase>("lift", announce::kBringingIt, &liftObject, 0.15);
   // High and from behind: straight from the table to the watch pose folds the elbow into J3's
   // limit and sweeps the object past the waiting hand.
-  phases.push_back(std::make_unique<MovePhase>("to-human", nullptr, &highWaypoint, 0.25));
-  phases.push_back(std::make_unique<FindTargetPhase>("find-hand", announce::kHoldHandOut,
-                                                     perception::Goal::LoadFreeHand,
-                                                     &watchHandFromBeside, &trackBesidePalm));
-  phases.push_back(std::make_unique<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
-                                                perception::Goal::LoadFreeHand, &trackBesidePalm,
-                                                "find-hand"));
-  phases.push_back(std::make_unique<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand,
-                                                   &overPalm, true, "track-hand"));
-  phases.push_back(std::make_unique<OntoPalmPhase>());
-  phases.push_back(std::make_unique<WaitTakePhase>());
-  phases.push_back(std::make_unique<ReleasePhase>(nullptr, true));
-  phases.push_back(std::make_unique<MovePhase>("back-off", nullptr, &backOff, 0.15,
-                                               MovePhase::kRetreat | MovePhase::kNearHuman));
-  phases.push_back(std::make_unique<MovePhase>("home", announce::kGoingHome, &homePose, 0.25));
+  phases.add<MovePhase>("to-human", nullptr, &highWaypoint, 0.25);
+  const PhaseRef find_hand =
+      phases.add<FindTargetPhase>("find-hand", announce::kHoldHandOut,
+                                  perception::Goal::LoadFreeHand, &watchHandFromBeside,
+                                  &trackBesidePalm);
+  const PhaseRef track_hand =
+      phases.add<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
+                             perception::Goal::LoadFreeHand, &trackBesidePalm, find_hand);
+  phases.add<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand, &overPalm, true,
+                            track_hand);
+  phases.add<OntoPalmPhase>();
+  phases.add<WaitTakePhase>();
+  phases.add<ReleasePhase>(nullptr, true);
+  phases.add<MovePhase>("back-off", nullptr, &backOff, 0.15,
+                        MovePhase::kRetreat | MovePhase::kNearHuman);
+  phases.add<MovePhase>("home", announce::kGoingHome, &homePose, 0.25);
+  phases.check();
   return phases;
 }
 

@@ -1,0 +1,198 @@
+#include "engine/task/command_pipeline.h"
+
+#include <algorithm>
+#include <string>
+
+#include "engine/control/step_zones.h"
+#include "engine/task/phase_geometry.h"
+
+namespace handover::task {
+namespace {
+
+/// Horizontal direction from the tcp to the person: the body tracker's torso when it has one,
+/// else the target in the hand, else straight ahead of home (where the person faces the robot).
+Eigen::Vector3d towardHuman(const TargetEstimator& estimator, const control::ArmData& arm,
+                            const Blackboard& board) {
+  const std::optional<Skeleton>& skeleton = estimator.skeleton();
+  const TargetView& target = estimator.target();
+  std::optional<Eigen::Vector3d> p_human;
+  if (skeleton && skeleton->tracked)
+    p_human = skeleton->p_world_torso;
+  else if (target.stamp_s >= 0 && estimator.request().goal != perception::Goal::SurfaceObject)
+    p_human = target.p_world;
+  const Eigen::Vector3d ahead = board.T_world_home.linear().col(2);
+  Eigen::Vector3d u = p_human ? Eigen::Vector3d(*p_human - arm.T_world_tcp.translation()) : ahead;
+  u.z() = 0.0;
+  return u.norm() > 1e-6 ? Eigen::Vector3d(u.normalized()) : ahead;
+}
+
+}  // namespace
+
+CommandPipeline::CommandPipeline(RobotLink& link, const control::ArmModel& model,
+                                 const EngineSettings& settings)
+    : model_(model),
+      settings_(settings),
+      supervisor_(settings.safety),
+      guard_(link, supervisor_),
+      yield_(settings.admittance),
+      zero_force_(settings.zero_force) {}
+
+void CommandPipeline::reset() {
+  supervisor_.reset();
+  qd_command_.setZero();
+}
+
+void CommandPipeline::observe(bool answered, const RobotState& state) {
+  safety::updateFromState(answered, state, safety_in_);
+  if (answered)
+    guard_.observe(state);
+}
+
+const safety::SafetyVerdict& CommandPipeline::execute(const PhaseCommand& cmd,
+                                                      const PhaseInputs& in,
+                                                      const TargetEstimator& estimator,
+                                                      const Blackboard& board, const char* phase,
+                                                      EpisodeRecord& record) {
+  Twist twist = wantedTwist(cmd, *in.arm);
+  zeroForceLoop(cmd, in, board, phase, record, twist);
+  // Safety sees exactly what is about to be commanded.
+  tellSafety(cmd, in, estimator, board, twist);
+  const safety::SafetyVerdict& verdict = supervisor_.evaluate(safety_in_);
+  send(cmd, in, twist, verdict);
+  recordTelemetry(cmd, in, estimator, board, phase, verdict);
+  return verdict;
+}
+
+Twist CommandPipeline::wantedTwist(const PhaseCommand& cmd, const control::ArmData& arm) const {
+  if (cmd.motion == PhaseCommand::Motion::Pose) {
+    control::ServoSettings servo = settings_.servo;
+    servo.max_linear_speed_m_s = std::min(servo.max_linear_speed_m_s, cmd.max_speed_m_s);
+    if (cmd.gain_1_s)
+      servo.gain_1_s = *cmd.gain_1_s;
+    return control::poseErrorTwist(arm.T_world_tcp, cmd.T_world_goal, servo, 1.0);
+  }
+  if (cmd.motion == PhaseCommand::Motion::Twist)
+    return cmd.twist_world;
+  return Twist::Zero();
+}
+
+void CommandPipeline::zeroForceLoop(const PhaseCommand& cmd, const PhaseInputs& in,
+                                    const Blackboard& board, const char* phase,
+                                    EpisodeRecord& record, Twist& twist) {
+  // 004 §VI-B: while the tool moves free (tracking, transport, the approach until the close
+  // triggers take over) a contact the phase does not expect suspends its motion, and the
+  // zero-force loop, which yields along the force, drives alone until the force has fallen
+  // below its resume level. Not with an object held (its weight is in the tared force) nor in
+  // a phase that pushes on purpose.
+  const bool applies = settings_.zero_force_loop && cmd.motion != PhaseCommand::Motion::Hold &&
+                       !cmd.expect_contact && !cmd.about_to_close && !board.holding;
+  if (!applies) {
+    zero_force_.reset();
+    yield_.reset();
+    return;
+  }
+  const Eigen::Vector3d f = in.f_ext_world.head<3>();
+  const bool was_suspended = zero_force_.visualSuspended();
+  twist.head<3>() = zero_force_.combine(twist.head<3>(), yield_.update(f, in.dt_s), f, in.dt_s);
+  if (zero_force_.visualSuspended()) {
+    twist.tail<3>().setZero();
+    if (!was_suspended)
+      record.post(EngineEvent::Kind::Status, in.now_s, phase,
+                  "unexpected contact (" + std::to_string(static_cast<int>(f.norm())) +
+                      " N): the zero-force loop has priority");
+  }
+}
+
+void CommandPipeline::tellSafety(const PhaseCommand& cmd, const PhaseInputs& in,
+                                 const TargetEstimator& estimator, const Blackboard& board,
+                                 const Twist& twist) {
+  const TargetView& target = estimator.target();
+  const perception::Goal goal = estimator.request().goal;
+  safety_in_.now_s = in.now_s;
+  safety_in_.target_seen = target.seen;
+  if (target.stamp_s >= 0)
+    safety_in_.target_last_seen_s = target.stamp_s;
+  // The handover zone is about the target; before vision has it, about the body tracker's
+  // hand held out (the hand is the handover, not an intruding body).
+  if (target.tracked)
+    safety_in_.p_world_target = target.p_world;
+  else if (target.p_world_skeleton_hand && goal != perception::Goal::SurfaceObject &&
+           goal != perception::Goal::None)
+    safety_in_.p_world_target = *target.p_world_skeleton_hand;
+  else
+    safety_in_.p_world_target.reset();
+  // SF_hand: fingers seen across the grasp area recently; unknown before the target was ever
+  // seen. An object on the table has no hand around it.
+  if (goal == perception::Goal::SurfaceObject)
+    safety_in_.fingers_in_grasp_area = false;
+  else
+    safety_in_.fingers_in_grasp_area =
+        target.stamp_s >= 0 ? std::optional<bool>(target.fingers_in_grasp_area) : std::nullopt;
+  safety_in_.f_world_tool = in.f_ext_world.head<3>();
+  safety_in_.p_world_tcp = in.arm->T_world_tcp.translation();
+  safety_in_.v_world_tcp_commanded = twist.head<3>();
+  safety_in_.u_world_toward_human = towardHuman(estimator, *in.arm, board);
+  safety_in_.near_human = cmd.near_human;
+  safety_in_.about_to_close = cmd.about_to_close;
+  safety_in_.expect_contact = cmd.expect_contact;
+  safety_in_.needs_target = cmd.needs_vision;
+}
+
+void CommandPipeline::send(const PhaseCommand& cmd, const PhaseInputs& in, const Twist& twist,
+                           const safety::SafetyVerdict& verdict) {
+  if (cmd.gripper)
+    guard_.gripper(*cmd.gripper, verdict);
+  if (verdict.trip != safety::Trip::None) {
+    if (cmd.retreat && verdict.retreat_allowed) {
+      MotionCommand away;
+      away.kind = MotionCommand::Kind::TcpTwist;
+      away.twist_world = twist;
+      guard_.retreat(away, verdict);
+    } else {
+      guard_.stop();
+    }
+    qd_command_.setZero();
+    return;
+  }
+  // Holding still is a zero twist through the same resolved-rate law (it damps what moves).
+  const Twist wanted = cmd.motion == PhaseCommand::Motion::Hold ? Twist::Zero() : twist;
+  qd_command_ = control::resolveTwist(model_, *in.arm, servo_ws_, settings_.servo, in.state->q,
+                                      qd_command_, wanted, in.dt_s);
+  guard_.move(MotionCommand::jointVelocity(qd_command_), verdict);
+}
+
+void CommandPipeline::recordTelemetry(const PhaseCommand& cmd, const PhaseInputs& in,
+                                      const TargetEstimator& estimator, const Blackboard& board,
+                                      const char* phase, const safety::SafetyVerdict& verdict) {
+  const TargetView& target = estimator.target();
+  const control::ArmData& arm = *in.arm;
+  EngineTelemetry& t = telemetry_;
+  t.stamp_s = in.now_s;
+  t.phase = phase;
+  t.target_seen = target.seen;
+  t.p_world_target = target.p_world;
+  t.p_world_tcp = arm.T_world_tcp.translation();
+  t.p_world_goal = cmd.motion == PhaseCommand::Motion::Pose
+                       ? Eigen::Vector3d(cmd.T_world_goal.translation())
+                       : t.p_world_tcp;
+  t.f_ext_world = in.f_ext_world;
+  t.gripper_width_m = in.state->gripper_width_m;
+  t.gripper_force_n = in.state->gripper_force_n;
+  t.speed_scale = verdict.speed_scale;
+  t.body_distance_m = verdict.body_distance_m;
+  t.grasp_raise_m = board.grasp_raise_m;
+  const perception::Percept* percept = estimator.lastPercept();
+  t.vision_status = percept ? percept->packet.status : vision::VisionStatus::Lost;
+  t.trip = verdict.trip;
+  // 000 Eq. 6: the target's error from where the tool axis crosses the image.
+  if (target.tracked) {
+    const Eigen::Isometry3d T_camera_tcp = model_.T_flange_camera.inverse() * model_.T_flange_tcp;
+    const Eigen::Vector3d p = inCamera(arm, target.p_world);
+    t.visual_error_m = p.head<2>() - T_camera_tcp.translation().head<2>();
+    t.zone = control::zoneOf(settings_.zones, t.visual_error_m.norm());
+  } else {
+    t.zone = -1;
+  }
+}
+
+}  // namespace handover::task
