@@ -16,3 +16,7 @@ add_dependencies(test_console_window handover-console)
 
 handover_add_test(test_console_session SOURCES test_console_session.cpp
   LIBS handover_console_session)
+
+# The session on a scripted episode source (the seam a robot over TCP plugs into).
+handover_add_test(test_console_episode_source SOURCES test_console_episode_source.cpp
+  LIBS handover_console_session)
