@@ -5,6 +5,7 @@
 
 #include "engine/control/admittance.h"
 #include "engine/control/close_trigger.h"
+#include "engine/control/guarded_descent.h"
 #include "engine/control/hand_stability.h"
 #include "engine/control/line_of_sight.h"
 #include "engine/control/servo.h"
@@ -126,6 +127,83 @@ struct EngineSettings {
   double release_damping_ns_m = 20.0;  ///< The admittance while both hold (low: easy to drive).
   /// Free once the probe has travelled this far with less than half the holding force against it.
   double release_probe_travel_m = 0.02;
+
+  // The guarded descents (control::GuardedDescentSettings): toward a pose goal at a capped
+  // speed until the wrist feels contact, or until the goal is reached without any.
+
+  /// To-human, touch-object: the gripper body's underside down onto the table object's top.
+  /// Ours, measured: the arm's velocity loop presses on as stiffly as the box is rigid — struck
+  /// at 2 cm/s the juice box pushed back 29 N within one 4 ms step (SF_force's 25 N); at 3 mm/s,
+  /// up on the first step over 1 N, 11.3 N at the peak (4 mm/s with the contact confirmed over
+  /// two steps: 21.5 N). So: 2 cm/s down to 1.5 cm above the top as seen, 3 mm/s from there on,
+  /// and one step 1 N over the free reading is the contact (the force's noise is 0.02 N, nothing
+  /// accelerates there). Within 4 mm of the goal (as far below the top seen as it started
+  /// above) with nothing met, the height seen is kept.
+  control::GuardedDescentSettings touch_object{
+      .speed_m_s = 0.02,
+      .slow_zone_m = 0.015,
+      .slow_speed_m_s = 0.003,
+      .contact = {control::ForceAxis::WorldUp, 1.0},
+      .hold_s = 0.0,
+      .hold_comparison = control::HoldComparison::AtLeast,
+      .tolerance_m = 0.004,
+  };
+  /// Then up by this, at this speed, to within this, clear of the top before to-object moves
+  /// back (ours).
+  double touch_object_rise_m = 0.015;
+  double touch_object_rise_speed_m_s = 0.05;
+  double touch_object_rise_tolerance_m = 0.005;
+  /// A touch this far from the top seen is not the top (another object, the table); ours: the
+  /// arm model's drift between the table view and the pick measured up to 8.4 mm, vision's top
+  /// ~1 cm.
+  double touch_object_gate_m = 0.02;
+  /// To-human, approach-object: 000 §3B's search for "the first physical contact with the
+  /// object", here along the tool axis (the approach): a face pushing back into the gripper by
+  /// more than 3 N for longer than 20 ms ends it (ours, as ContactSearchSettings: above the noise
+  /// and the inertial reading of a slow move, below what tips a light object over; the hold so a
+  /// single spike does not count). No baseline: nothing is held. 5 cm/s (ours). With nothing
+  /// met, the approach's arrive tolerance ends it (copied from arrive_tolerance_m when the
+  /// settings are made: change both).
+  control::GuardedDescentSettings approach_object{
+      .speed_m_s = 0.05,
+      .subtract_baseline = false,
+      .contact = {control::ForceAxis::IntoTool, 3.0},
+      .hold_s = 0.02,
+      .hold_comparison = control::HoldComparison::Longer,
+      .tolerance_m = arrive_tolerance_m,
+  };
+  /// To-human, onto-palm: the object lowered onto the open palm until the palm bears it — the
+  /// upward force 1 N over its reading in the air (the object's weight leaving the gripper;
+  /// ours) — or the human already pulls along the home tool axis with release_pull_n (000 §3E's
+  /// "desired force", 003 §IV-C's 5 N; the pull that lets go in wait-take), either for longer
+  /// than 20 ms (ours; the pull's threshold is copied from release_pull_n when the settings are
+  /// made: change both). 3 cm/s (ours); with nothing met, within 4 mm of the lowest point.
+  control::GuardedDescentSettings onto_palm{
+      .speed_m_s = 0.03,
+      .contact = {control::ForceAxis::WorldUp, 1.0},
+      .or_contact = control::ContactCriterion{control::ForceAxis::Given, release_pull_n},
+      .hold_s = 0.02,
+      .hold_comparison = control::HoldComparison::Longer,
+      .tolerance_m = 0.004,
+  };
+  /// Down by at most this from the over-palm pose. Ours, measured: that pose leaves 1 cm under
+  /// the object, and the palm's height is known only as well as vision measured it (the skin
+  /// palm point seen from level: ~4 cm high in natural-receiver).
+  double onto_palm_depth_m = 0.10;
+  /// From-human, put-down: 000 Fig. 3's "put the object on the target place", down until the
+  /// surface takes the load. The grip is rigid and so is the table: slow (2 cm/s) and ended on
+  /// the first change of the vertical force, 1 N over its reading in the air for 8 ms (two 4 ms
+  /// cycles; ours), as the object's weight leaves the gripper. With nothing met, within 4 mm of
+  /// the lowest point.
+  control::GuardedDescentSettings put_down{
+      .speed_m_s = 0.02,
+      .contact = {control::ForceAxis::WorldUp, 1.0},
+      .hold_s = 0.008,
+      .hold_comparison = control::HoldComparison::AtLeast,
+      .tolerance_m = 0.004,
+  };
+  /// The lowest point: the object's bottom this far below the place's surface (ours).
+  double put_down_below_place_m = 0.03;
 };
 
 }  // namespace handover::task

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/control/admittance.h"
+#include "engine/control/guarded_descent.h"
 #include "engine/task/announcements.h"
 #include "engine/task/phases.h"
 #include "engine/task/phases_common.h"
@@ -102,32 +103,30 @@ Eigen::Isometry3d overPlace(const PhaseContext& ctx, const PhaseInputs& in) {
 }
 
 /// 000 Fig. 3: "put the object on the target place": down until the surface takes the load.
-/// The grip is rigid and so is the table: the descent is slow and ends on the first change of
-/// the vertical force (the object's weight leaving the gripper), within a few milliseconds.
+/// The grip is rigid and so is the table: a slow guarded descent that ends on the first change
+/// of the vertical force (EngineSettings::put_down), the object's weight leaving the gripper.
 class PutDownPhase : public Phase {
  public:
   const char* name() const override { return "put-down"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
-    goal_ = abovePlace(ctx, in, -0.03);
-    start_fz_ = in.f_ext_world.z();
-    contact_s_ = 0.0;
+    control::GuardedDescentGoal goal;
+    goal.T_world_goal = abovePlace(ctx, in, -ctx.settings.put_down_below_place_m);
+    control::startGuardedDescent(ctx.settings.put_down, goal, in.f_ext_world.head<3>(), descent_);
   }
-  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    const control::DescentStatus status = control::stepGuardedDescent(
+        ctx.settings.put_down, descent_, in.arm->T_world_tcp, in.f_ext_world.head<3>(), in.dt_s);
     out.motion = PhaseCommand::Motion::Pose;
-    out.T_world_goal = goal_;
-    out.max_speed_m_s = 0.02;
+    out.T_world_goal = descent_.goal.T_world_goal;
+    out.max_speed_m_s = descent_.max_speed_m_s;
     out.expect_contact = true;
-    contact_s_ = in.f_ext_world.z() - start_fz_ > 1.0 ? contact_s_ + in.dt_s : 0.0;
-    if (contact_s_ >= 0.008 || reached(in.arm->T_world_tcp, goal_, 0.004))
-      return PhaseResult::success();
-    return PhaseResult::running();
+    return status == control::DescentStatus::Moving ? PhaseResult::running()
+                                                    : PhaseResult::success();
   }
 
  private:
-  Eigen::Isometry3d goal_;
-  double start_fz_ = 0.0;
-  double contact_s_ = 0.0;
+  control::GuardedDescentState descent_;
 };
 
 Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/control/admittance.h"
+#include "engine/control/guarded_descent.h"
 #include "engine/control/tap_detector.h"
 #include "engine/task/announcements.h"
 #include "engine/task/phases.h"
@@ -51,11 +52,6 @@ constexpr double kTouchPastNearFaceM = 0.07;
 /// The body's underside starts this far above the top seen from the table view (the arm
 /// model's drift between that view and the pick measured up to 8.4 mm; vision's top ~1 cm).
 constexpr double kTouchClearanceM = 0.03;
-/// The last part of the way down to the top seen, and as far below it, is slow.
-constexpr double kTouchSlowFromM = 0.015;
-constexpr double kTouchSpeedM_s = 0.003;
-/// A touch this far from the top seen is not the top (another object, the table).
-constexpr double kTouchGateM = 0.02;
 
 /// Above the table object, the tool level and turned toward it, the body's underside
 /// kTouchClearanceM above its top.
@@ -101,17 +97,22 @@ class OverObjectPhase : public Phase {
 /// height comes from where the top was touched, not from the table view: between that view
 /// (tool pitched down, 0.4 m above the table) and the pick the arm model's error changes by up
 /// to 8 mm vertically (natural-receiver, wandering-receiver in truth), and every millimetre of
-/// it lands across the pads. Touched next to the pick pose the change is what is left. Slow
-/// for the last 1.5 cm, and up again on the first step with 1 N over the free reading.
+/// it lands across the pads. Touched next to the pick pose the change is what is left. A
+/// guarded descent (EngineSettings::touch_object: slow for the last part, up again on the first
+/// step over the threshold), then up by touch_object_rise_m.
 class TouchObjectPhase : public Phase {
  public:
   const char* name() const override { return "touch-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
-  void onStart(PhaseContext&, const PhaseInputs& in) override {
-    T_world_start_ = in.arm->T_world_tcp;
-    goal_ = T_world_start_;
-    goal_.translation().z() -= 2.0 * kTouchClearanceM;  // as far below the top seen as above
-    start_fz_ = in.f_ext_world.z();
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    control::GuardedDescentGoal goal;
+    goal.T_world_goal = in.arm->T_world_tcp;
+    // As far below the top seen as above; slow from just above where the top could be (the
+    // body's underside starts kTouchClearanceM over the top seen).
+    goal.T_world_goal.translation().z() -= 2.0 * kTouchClearanceM;
+    goal.z_world_slow_from_m = in.arm->T_world_tcp.translation().z() - kTouchClearanceM;
+    control::startGuardedDescent(ctx.settings.touch_object, goal, in.f_ext_world.head<3>(),
+                                 descent_);
     rising_ = false;
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
@@ -119,40 +120,33 @@ class TouchObjectPhase : public Phase {
       return PhaseResult::success();
     out.expect_contact = true;
     if (rising_) {  // clear of the top before to-object moves back
-      poseNearTableObject(ctx, T_world_up_, 0.05, out);
-      return reached(in.arm->T_world_tcp, T_world_up_, 0.005) ? PhaseResult::success()
-                                                              : PhaseResult::running();
+      poseNearTableObject(ctx, T_world_up_, ctx.settings.touch_object_rise_speed_m_s, out);
+      return reached(in.arm->T_world_tcp, T_world_up_, ctx.settings.touch_object_rise_tolerance_m)
+                 ? PhaseResult::success()
+                 : PhaseResult::running();
     }
-    // Quick down to just above where the top could be, then slow: the arm's velocity loop
-    // presses on as stiffly as the box is rigid. Struck at 2 cm/s the juice box pushed back
-    // 29 N within one 4 ms step (SF_force's 25 N); at 3 mm/s, up on the first step, 11.3 N at
-    // the peak (4 mm/s with the contact confirmed over two steps: 21.5 N).
-    const double body_above_top_seen_m = in.arm->T_world_tcp.translation().z() -
-                                         (T_world_start_.translation().z() - kTouchClearanceM);
-    poseNearTableObject(ctx, goal_, body_above_top_seen_m > kTouchSlowFromM ? 0.02 : kTouchSpeedM_s,
-                        out);
-    // One step over 1 N is a contact (the force's noise is 0.02 N; nothing accelerates here).
-    const bool contact = in.f_ext_world.z() - start_fz_ > 1.0;
-    if (contact) {
+    const control::DescentStatus status =
+        control::stepGuardedDescent(ctx.settings.touch_object, descent_, in.arm->T_world_tcp,
+                                    in.f_ext_world.head<3>(), in.dt_s);
+    poseNearTableObject(ctx, descent_.goal.T_world_goal, descent_.max_speed_m_s, out);
+    if (status == control::DescentStatus::Contact) {
       const double top_z = in.arm->T_world_tcp.translation().z() - kBodyBelowAxisM;
       const double pick_z = top_z - vision::kGripBelowTopM;
-      if (std::abs(pick_z - ctx.board.p_world_object_pick.z()) <= kTouchGateM)
+      if (std::abs(pick_z - ctx.board.p_world_object_pick.z()) <= ctx.settings.touch_object_gate_m)
         ctx.board.p_world_object_pick.z() = pick_z;
     }
-    if (contact || reached(in.arm->T_world_tcp, goal_, 0.004)) {
+    if (status != control::DescentStatus::Moving) {
       // (Reached: nothing there as low as the top could be, the height seen is kept.)
       rising_ = true;
       T_world_up_ = in.arm->T_world_tcp;
-      T_world_up_.translation().z() += 0.015;
+      T_world_up_.translation().z() += ctx.settings.touch_object_rise_m;
     }
     return PhaseResult::running();
   }
 
  private:
-  Eigen::Isometry3d T_world_start_ = Eigen::Isometry3d::Identity();
+  control::GuardedDescentState descent_;
   Eigen::Isometry3d T_world_up_ = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
-  double start_fz_ = 0.0;
   bool rising_ = false;
 };
 
@@ -188,29 +182,34 @@ class ToObjectPhase : public Phase {
 
 /// 000 §3B: "it will move 20 mm in z direction toward the object before establishing any
 /// contact"; then contact is searched for by force. Here the tool axis is the approach (z):
-/// the tcp goes in until the pads are around the object, and a push on the face ends it early.
+/// the tcp goes in until the pads are around the object, and a push on the face ends it early
+/// (a guarded descent along the tool axis, EngineSettings::approach_object).
 class SurfaceGraspApproachPhase : public Phase {
  public:
   const char* name() const override { return "approach-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    control::GuardedDescentGoal goal;
+    goal.T_world_goal = pickPose(ctx, 0.0, 0.0);
+    control::startGuardedDescent(ctx.settings.approach_object, goal, in.f_ext_world.head<3>(),
+                                 descent_);
+  }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    const control::DescentStatus status =
+        control::stepGuardedDescent(ctx.settings.approach_object, descent_, in.arm->T_world_tcp,
+                                    in.f_ext_world.head<3>(), in.dt_s);
     out.motion = PhaseCommand::Motion::Pose;
-    out.T_world_goal = pickPose(ctx, 0.0, 0.0);
-    out.max_speed_m_s = 0.05;
+    out.T_world_goal = descent_.goal.T_world_goal;
+    out.max_speed_m_s = descent_.max_speed_m_s;
     out.gain_1_s = ctx.settings.approach_gain_1_s;
     out.expect_contact = true;
     out.about_to_close = true;
-    const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
-    const double push = -in.f_ext_world.head<3>().dot(tool_z);
-    contact_s_ = push > 3.0 ? contact_s_ + in.dt_s : 0.0;
-    if (contact_s_ > 0.02 ||
-        reached(in.arm->T_world_tcp, out.T_world_goal, ctx.settings.arrive_tolerance_m))
-      return PhaseResult::success();
-    return PhaseResult::running();
+    return status == control::DescentStatus::Moving ? PhaseResult::running()
+                                                    : PhaseResult::success();
   }
 
  private:
-  double contact_s_ = 0.0;
+  control::GuardedDescentState descent_;
 };
 
 /// Straight up from the table, clear of the other objects (the tallest stands 0.27 m).
@@ -263,39 +262,34 @@ Eigen::Isometry3d highWaypoint(const PhaseContext& ctx, const PhaseInputs&) {
   return makePose(ctx.board.T_world_home.linear(), Eigen::Vector3d(0.40, 0.05, 1.05));
 }
 
-/// Lowers the object onto the palm until the palm bears it: the upward force grows by 1 N
-/// over what it was in the air (the object's weight leaves the gripper), or the human already
-/// pulls on it. Down by at most 10 cm: the over-palm pose leaves 1 cm under the object, and
-/// the palm's height is known only as well as vision measured it (the skin palm point seen
-/// from level: ~4 cm high in natural-receiver).
+/// Lowers the object onto the palm until the palm bears it (the object's weight leaves the
+/// gripper) or the human already pulls on it: a guarded descent by at most onto_palm_depth_m
+/// (EngineSettings::onto_palm), the pull measured along the home tool axis.
 class OntoPalmPhase : public Phase {
  public:
   const char* name() const override { return "onto-palm"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
-  void onStart(PhaseContext&, const PhaseInputs& in) override {
-    goal_ = in.arm->T_world_tcp;
-    goal_.translation().z() -= 0.10;
-    start_f_ = in.f_ext_world.head<3>();
-    contact_s_ = 0.0;
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    control::GuardedDescentGoal goal;
+    goal.T_world_goal = in.arm->T_world_tcp;
+    goal.T_world_goal.translation().z() -= ctx.settings.onto_palm_depth_m;
+    goal.axis_world_given = ctx.board.T_world_home.linear().col(2);  // away from the robot
+    control::startGuardedDescent(ctx.settings.onto_palm, goal, in.f_ext_world.head<3>(), descent_);
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    const control::DescentStatus status = control::stepGuardedDescent(
+        ctx.settings.onto_palm, descent_, in.arm->T_world_tcp, in.f_ext_world.head<3>(), in.dt_s);
     out.motion = PhaseCommand::Motion::Pose;
-    out.T_world_goal = goal_;
-    out.max_speed_m_s = 0.03;
+    out.T_world_goal = descent_.goal.T_world_goal;
+    out.max_speed_m_s = descent_.max_speed_m_s;
     out.near_human = true;
     out.expect_contact = true;
-    const Eigen::Vector3d df = in.f_ext_world.head<3>() - start_f_;
-    const double pull = df.dot(ctx.board.T_world_home.linear().col(2));
-    contact_s_ = df.z() > 1.0 || pull > ctx.settings.release_pull_n ? contact_s_ + in.dt_s : 0.0;
-    if (contact_s_ > 0.02 || reached(in.arm->T_world_tcp, goal_, 0.004))
-      return PhaseResult::success();
-    return PhaseResult::running();
+    return status == control::DescentStatus::Moving ? PhaseResult::running()
+                                                    : PhaseResult::success();
   }
 
  private:
-  Eigen::Isometry3d goal_;
-  Eigen::Vector3d start_f_ = Eigen::Vector3d::Zero();
-  double contact_s_ = 0.0;
+  control::GuardedDescentState descent_;
 };
 
 /// 000 §3E: both hold the object; the robot complies and lets go once the human pulls with
