@@ -70,6 +70,19 @@ GuardedDescentSettings putDownLike() {
   return s;
 }
 
+/// touch-object's slow zone: 3 mm/s within 1.5 cm above where contact is expected ...
+GuardedDescentSettings withSlowZone(GuardedDescentSettings s) {
+  s.slow_zone_m = 0.015;
+  s.slow_speed_m_s = 0.003;
+  return s;
+}
+
+/// ... which is a top at z = 0.03 m.
+GuardedDescentGoal slowFromTheTop(GuardedDescentGoal goal) {
+  goal.z_world_slow_from_m = 0.03;
+  return goal;
+}
+
 }  // namespace
 
 class TestGuardedDescent : public QObject {
@@ -203,11 +216,8 @@ void TestGuardedDescent::theSlowZoneCapsTheSpeed_data() {
 void TestGuardedDescent::theSlowZoneCapsTheSpeed() {
   QFETCH(double, z_tcp);
   QFETCH(double, speed);
-  GuardedDescentSettings s = putDownLike();
-  s.slow_zone_m = 0.015;
-  s.slow_speed_m_s = 0.003;
-  GuardedDescentGoal goal = downGoal();
-  goal.z_world_slow_from_m = 0.03;
+  const GuardedDescentSettings s = withSlowZone(putDownLike());
+  const GuardedDescentGoal goal = slowFromTheTop(downGoal());
   GuardedDescentState state;
   startGuardedDescent(s, goal, Eigen::Vector3d::Zero(), state);
   stepGuardedDescent(s, state, tcpAt(z_tcp), Eigen::Vector3d::Zero(), kDt);
@@ -299,11 +309,8 @@ void TestGuardedDescent::aForceBelowTheThresholdChangesNothing() {
   QFETCH(double, surface_n_per_m);
   QFETCH(double, cap_n);
   QFETCH(DescentStatus, expected);
-  GuardedDescentSettings s = putDownLike();
-  s.slow_zone_m = 0.015;
-  s.slow_speed_m_s = 0.003;
-  GuardedDescentGoal goal = downGoal();
-  goal.z_world_slow_from_m = 0.03;
+  const GuardedDescentSettings s = withSlowZone(putDownLike());
+  const GuardedDescentGoal goal = slowFromTheTop(downGoal());
   const Eigen::Vector3d f0(0.0, 0.0, -2.0);  // in the air, with the object's weight
   const auto surface = [&](double z) {
     const double push = std::min(cap_n, surface_n_per_m * std::max(0.0, 0.03 - z));
