@@ -13,3 +13,5 @@ handover_add_test(test_engine_episodes_vision SOURCES test_engine_episodes.cpp
   LIBS handover_episode LABELS slow TIMEOUT 2400)
 target_compile_definitions(test_engine_episodes_vision PRIVATE
   HANDOVER_EPISODES_VISION="natural-giver,natural-receiver,leaning-in,dark-giver,gloved-giver")
+handover_add_test(test_phase_runner SOURCES test_phase_runner.cpp
+  LIBS handover_episode LABELS quick)

@@ -1,6 +1,6 @@
 // 004 §VI-B in the engine: an unexpected contact suspends the phase's motion and the zero-force
-// loop yields along the force. A scripted robot (it reports a fixed pose and the wrench the test
-// puts on its wrist; it does not move) shows what the engine commands.
+// loop yields along the force. A scripted robot (scripted_robot.h: it reports a fixed pose and
+// the wrench the test puts on its wrist; it does not move) shows what the engine commands.
 
 #include <QtTest>
 #include <optional>
@@ -10,52 +10,15 @@
 #include "engine/perception/perception.h"
 #include "engine/robot/robot_link.h"
 #include "engine/task/engine.h"
+#include "scripted_robot.h"
 #include "sim/physics/arm_params.h"
 
 using namespace handover;
 
 namespace {
 
-class ScriptedLink final : public RobotLink {
- public:
-  bool readState(RobotState& state) override {
-    state = state_;
-    return true;
-  }
-  bool readFrame(CameraFrame& frame) override {
-    // A frame every 33 ms keeps the camera watchdog quiet; its content is never looked at.
-    if (state_.stamp_s - last_frame_s_ < 1.0 / 30.0)
-      return false;
-    last_frame_s_ = state_.stamp_s;
-    frame.stamp_s = state_.stamp_s;
-    return true;
-  }
-  std::optional<Skeleton> readSkeleton() override { return std::nullopt; }
-  void sendMotion(const MotionCommand& command) override { last_motion = command; }
-  void sendGripper(const GripperCommand&) override {}
-  void protectiveStop() override { ++stops; }
-  std::string describe() const override { return "scripted"; }
-
-  RobotState state_;
-  double last_frame_s_ = -1.0;
-  MotionCommand last_motion;
-  int stops = 0;
-};
-
-class SeesNothing final : public perception::Perception {
- public:
-  const perception::Percept& perceive(const perception::Request&,
-                                      const CameraFrame& frame) override {
-    out_ = {};
-    out_.stamp_s = frame.stamp_s;
-    out_.T_world_camera = frame.T_world_camera;
-    return out_;
-  }
-  void reset() override {}
-
- private:
-  perception::Percept out_;
-};
+using test::ScriptedLink;
+using test::SeesNothing;
 
 struct Run {
   Eigen::Vector3d v_world_tcp = Eigen::Vector3d::Zero();  ///< Commanded, by the engine's model.
