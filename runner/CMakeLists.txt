@@ -1,4 +1,6 @@
-# The composition root: the simulator behind the engine's seams, one episode at a time.
+# The composition root: the simulator behind the engine's seams, one episode at a time, and the
+# console's episode source on it (episode_source.h names no simulator type; the TCP robot of
+# issue 19 will be another source). Vision perception is always built, so always linked.
 add_library(handover_episode STATIC
   csv_recorder.cpp csv_recorder.h
   episode.cpp episode.h
