@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/control/arm_model.h"
+#include "engine/control/gripper_model.h"
 #include "engine/perception/vision_perception.h"
 #include "engine/task/phase_geometry.h"
 #include "engine/task/workcell.h"
@@ -41,7 +42,7 @@ task::TaskSpec resolveTask(const EpisodeOptions& o, const sim::Scenario& scenari
     const task::PlaceInfo* p = cell.findPlace(place);
     if (!p)
       throw std::invalid_argument("--place: no place '" + place +
-                                  "' (resources/places.json: table-spot, workspace, conveyor)");
+                                  "' (resources/workcell.json: table-spot, workspace, conveyor)");
     spec.place = *p;
   }
   return spec;
@@ -67,11 +68,26 @@ std::string whereIs(const sim::SimWorld& world) {
   return "elsewhere";
 }
 
+/// Vision's view of the workcell and the gripper, from the engine's own files: what stands still
+/// is not a body (SF_body), and Eq. 4 measures against this gripper.
+perception::VisionPerceptionSettings visionSettings(const task::Workcell& cell,
+                                                    const control::GripperModel& gripper) {
+  perception::VisionPerceptionSettings s;
+  s.body.table_top_z_m = cell.geometry.table_top_z_m;
+  s.body.workcell_boxes = cell.geometry.static_boxes_m;
+  s.grip_below_top_m = gripper.grip_below_top_m;
+  for (vision::GripperGeometry* g : {&s.wrist.gripper, &s.skin.gripper}) {
+    g->grip_width_m = gripper.grip_width_m;
+    g->grip_height_m = gripper.grip_height_m;
+  }
+  return s;
+}
+
 }  // namespace
 
 Eigen::Vector3d trueGraspTarget(const sim::SimWorld& world, const task::Engine& engine) {
   const Eigen::Vector3d approach = world.arm().T_world_tcp().linear().col(2);
-  return sim::trueGraspCentre(world.taskObject(), approach) + approach * task::kGraspDepthM +
+  return sim::trueGraspCentre(world.taskObject(), approach) + approach * engine.gripper().grasp_depth_m +
          Eigen::Vector3d::UnitZ() * engine.telemetry().grasp_raise_m;
 }
 
@@ -118,6 +134,9 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
   // The human holds, or the table carries, the object the operator named.
   p.scenario.object = std::to_string(p.spec.object.id);
 
+  const control::GripperModel gripper =
+      control::loadGripperModel(control::defaultGripperModelPath());
+
   sim::SimWorldOptions world_options;
   world_options.seed = o.seed;
   p.world = std::make_unique<sim::SimWorld>(p.scenario, world_options);
@@ -126,7 +145,8 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
   p.link = std::make_unique<sim::SimRobotLink>(*p.world, link_options);
 
   if (o.perception == PerceptionMode::Vision) {
-    auto vision = std::make_unique<perception::VisionPerception>();
+    auto vision = std::make_unique<perception::VisionPerception>(
+        vision::defaultObjectDbDir(), visionSettings(p.cell, gripper));
     p.vision = vision.get();
     p.perception = std::move(vision);
   } else {
@@ -136,9 +156,9 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
   control::ArmModel model =
       control::loadArmModel(o.arm_model.empty() ? control::defaultArmModelPath() : o.arm_model);
 
-  task::EngineSettings settings = o.settings;
-  settings.table_top_z_m = p.cell.table_top_z_m;
-  p.engine = std::make_unique<task::Engine>(*p.link, *p.perception, std::move(model), settings);
+  const task::EngineSettings& settings = o.settings;
+  p.engine = std::make_unique<task::Engine>(*p.link, *p.perception, std::move(model), gripper,
+                                            p.cell.geometry, settings);
 
   EpisodeResult& r = p.result;
   r.scenario = p.scenario.name;

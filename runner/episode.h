@@ -110,7 +110,7 @@ QJsonObject outcomeJson(const EpisodeResult& result);
 const char* perceptionModeName(PerceptionMode mode);
 
 /// Where the pads' centre should be, in truth, for the grasp the engine is making now: the
-/// simulator's grasp centre of the task object, kGraspDepthM past its near face along the tool
+/// simulator's grasp centre of the task object, the engine gripper's grasp depth past its near face along the tool
 /// axis, raised as much as the engine raised its grasp after a blocked approach (004's measure
 /// is the distance to the target it servoed on). final_error_m is the tcp's distance to it.
 Eigen::Vector3d trueGraspTarget(const sim::SimWorld& world, const task::Engine& engine);

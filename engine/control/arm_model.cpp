@@ -1,20 +1,15 @@
 #include "engine/control/arm_model.h"
 
-#include <QByteArray>
-#include <QFile>
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
-#include <QJsonParseError>
 #include <QJsonValue>
-#include <QSet>
 #include <QString>
-#include <QStringList>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "engine/control/strict_json.h"
 #include "engine/resources.h"
 
 namespace handover::control {
@@ -22,108 +17,6 @@ namespace handover::control {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-/// Reads one JSON object strictly: every key must be consumed by a getter or it is "unknown".
-class StrictObject {
- public:
-  StrictObject(QJsonObject object, std::string file, std::string where)
-      : object_(std::move(object)), file_(std::move(file)), where_(std::move(where)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::runtime_error(file_ + ": field '" + path(field) + "' " + what);
-  }
-
-  bool has(const char* key) const { return object_.contains(QLatin1String(key)); }
-
-  double number(const char* key) {
-    const QJsonValue v = take(key);
-    if (!v.isDouble()) {
-      fail(key, "must be a number");
-    }
-    const double d = v.toDouble();
-    if (!std::isfinite(d)) {
-      fail(key, "must be finite");
-    }
-    return d;
-  }
-
-  std::string string(const char* key) {
-    const QJsonValue v = take(key);
-    if (!v.isString()) {
-      fail(key, "must be a string");
-    }
-    return v.toString().toStdString();
-  }
-
-  template <int N>
-  Eigen::Matrix<double, N, 1> vector(const char* key) {
-    const QJsonValue v = take(key);
-    if (!v.isArray() || v.toArray().size() != N) {
-      fail(key, "must be an array of " + std::to_string(N) + " numbers");
-    }
-    const QJsonArray a = v.toArray();
-    Eigen::Matrix<double, N, 1> out;
-    for (int i = 0; i < N; ++i) {
-      if (!a.at(i).isDouble() || !std::isfinite(a.at(i).toDouble())) {
-        fail(std::string(key) + "[" + std::to_string(i) + "]", "must be a finite number");
-      }
-      out(i) = a.at(i).toDouble();
-    }
-    return out;
-  }
-
-  StrictObject object(const char* key) {
-    const QJsonValue v = take(key);
-    if (!v.isObject()) {
-      fail(key, "must be an object");
-    }
-    return StrictObject(v.toObject(), file_, path(key));
-  }
-
-  QJsonArray array(const char* key) {
-    const QJsonValue v = take(key);
-    if (!v.isArray()) {
-      fail(key, "must be an array");
-    }
-    return v.toArray();
-  }
-
-  StrictObject element(const QJsonArray& a, const char* key, int i) const {
-    const std::string name = std::string(key) + "[" + std::to_string(i) + "]";
-    if (!a.at(i).isObject()) {
-      fail(name, "must be an object");
-    }
-    return StrictObject(a.at(i).toObject(), file_, path(name));
-  }
-
-  /// Call when done: any key not read is a typo or a field this version does not know.
-  void rejectUnknown() const {
-    for (const QString& key : object_.keys()) {
-      if (!used_.contains(key)) {
-        fail(key.toStdString(), "is unknown");
-      }
-    }
-  }
-
- private:
-  QJsonValue take(const char* key) {
-    const QString k = QString::fromLatin1(key);
-    if (!object_.contains(k)) {
-      fail(key, "is missing");
-    }
-    used_.insert(k);
-    return object_.value(k);
-  }
-
-  std::string path(const std::string& field) const {
-    return where_.empty() ? field : where_ + "." + field;
-  }
-
-  QJsonObject object_;
-  std::string file_;
-  std::string where_;
-  QSet<QString> used_;
-};
 
 /// {"translation_m": [x,y,z], "rpy_deg": [roll, pitch, yaw]}, R = Rz(yaw)·Ry(pitch)·Rx(roll).
 Eigen::Isometry3d readTransform(StrictObject o) {
@@ -204,21 +97,7 @@ Vector6d ArmModel::maxAccels() const {
 
 ArmModel loadArmModel(const std::filesystem::path& path) {
   const std::string file = path.string();
-  QFile f(QString::fromStdString(file));
-  if (!f.open(QIODevice::ReadOnly)) {
-    throw std::runtime_error(file + ": cannot open arm model (" + f.errorString().toStdString() +
-                             ")");
-  }
-  QJsonParseError error;
-  const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
-  if (error.error != QJsonParseError::NoError) {
-    throw std::runtime_error(file + ": not valid JSON at offset " + std::to_string(error.offset) +
-                             " (" + error.errorString().toStdString() + ")");
-  }
-  if (!doc.isObject()) {
-    throw std::runtime_error(file + ": the arm model must be a JSON object");
-  }
-  StrictObject root(doc.object(), file, "");
+  StrictObject root(readJsonObject(path, "arm model"), file, "");
 
   ArmModel model;
   if (root.has("comment")) {

@@ -51,6 +51,9 @@ struct VisionPerceptionSettings {
   /// Consecutive surface hits that must agree before one is reported (a single view's lock is
   /// right in 85–96 % of views, and its rare wrong reports scatter: docs/vision.md).
   int surface_confirm_frames = 3;
+  /// How far below an object's top the pads' centre goes (GripperModel::grip_below_top_m; the
+  /// runner sets it, and the gripper sizes above, from resources/robot/gripper.json).
+  double grip_below_top_m = vision::kGripBelowTopM;
   /// ...agree = their world positions lie within this of the previous hit's.
   double surface_agree_m = 0.02;
   /// With request.p_world_expected: surface hits farther than this from it are not counted

@@ -18,9 +18,11 @@ control::ToolMass toolMassOf(const control::ArmModel& model) {
 }  // namespace
 
 Engine::Engine(RobotLink& link, perception::Perception& perception, control::ArmModel model,
-               EngineSettings settings)
+               control::GripperModel gripper, WorkcellGeometry workcell, EngineSettings settings)
     : link_(link),
       model_(std::move(model)),
+      gripper_(gripper),
+      workcell_(std::move(workcell)),
       settings_(std::move(settings)),
       force_(toolMassOf(model_), settings_.wrist_force),
       estimator_(perception, model_, settings_),

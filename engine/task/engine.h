@@ -25,8 +25,10 @@ namespace handover::task {
 
 class Engine {
  public:
+  /// The arm and gripper models and the workcell are the engine's beliefs, loaded from the
+  /// files an installation edits (control::loadArmModel, loadGripperModel, task::loadWorkcell).
   Engine(RobotLink& link, perception::Perception& perception, control::ArmModel model,
-         EngineSettings settings = {});
+         control::GripperModel gripper, WorkcellGeometry workcell, EngineSettings settings = {});
 
   /// Starts an episode at the robot's current pose (its home).
   void start(const TaskSpec& task, double now_s);
@@ -50,6 +52,8 @@ class Engine {
   const char* phaseName() const;
   const EngineSettings& settings() const { return settings_; }
   const control::ArmModel& model() const { return model_; }
+  const control::GripperModel& gripper() const { return gripper_; }
+  const WorkcellGeometry& workcell() const { return workcell_; }
   /// The last camera frame the engine read (its camera pose by the engine's model), and the
   /// percept perception made of it: the console's camera panes.
   const CameraFrame& lastFrame() const { return estimator_.lastFrame(); }
@@ -62,7 +66,7 @@ class Engine {
   const safety::SafetySettings& safetySettings() const { return pipeline_.safetySettings(); }
 
  private:
-  PhaseContext context() { return {settings_, model_, task_, board_, force_}; }
+  PhaseContext context() { return {settings_, model_, gripper_, workcell_, task_, board_, force_}; }
   PhaseInputs inputsAt(double now_s, double dt_s) const;
   /// The robot's state, the arm model at it, the skeleton, frames and percepts; the tared,
   /// filtered force on the tool.
@@ -73,6 +77,8 @@ class Engine {
 
   RobotLink& link_;
   control::ArmModel model_;
+  control::GripperModel gripper_;
+  WorkcellGeometry workcell_;
   EngineSettings settings_;
   control::WristForceEstimator force_;
   TargetEstimator estimator_;

@@ -27,7 +27,144 @@ struct PhaseTimeouts {
   double interact_s =
       20.0;  ///< Waiting for the human to let go / to take (never-releases ends here).
   double transport_s = 20.0;
+  /// The "home" moves at an episode's end (ours; the catalogue's take 2.4–5.2 s).
   double home_s = 15.0;
+  /// The safe end's stop: the arm at rest (ours; the catalogue's stops take 0.3 s, the least
+  /// SafeEndSettings::stop_min_s allows).
+  double stop_s = 5.0;
+};
+
+/// FindTargetPhase: when the view pose counts as reached and what makes a target found.
+struct FindSettings {
+  /// Judge only from the view pose, within this of it (ours): on the way there the target is
+  /// seen obliquely or cut by the image border, and 000 Eq. 4 measures a cut object as narrower
+  /// or wider than it is.
+  double at_view_m = 0.03;
+  /// Or, this long into the phase, the tcp slower than at_view_still_m_s: as close as the arm
+  /// gets to the view (ours).
+  double at_view_after_s = 3.0;
+  double at_view_still_m_s = 0.01;
+  /// Sightings in a row from the view that make a target (ours): one frame's false match
+  /// (docs/vision.md) is not a target (003 §III-B likewise asks 5 consecutive frames of its
+  /// handoff pose).
+  int sightings = 5;
+  /// Looking again for a hand seen before: the view moves to where the body tracker says the
+  /// hand went once that is this far from the view taken (ours).
+  double relook_move_m = 0.05;
+};
+
+/// TrackPhase: centred on the target before the approach (000 §3C: only once the hand "doesn't
+/// move anymore" and the robot tracks it).
+struct TrackSettings {
+  /// Centred: step zone 0 in the camera's x–y plane (000 Eq. 6) and within this of the safety
+  /// distance along its z (ours)…
+  double centred_z_m = 0.03;
+  /// …for longer than this, with the hand stable (HandStabilitySettings) and seen (ours).
+  double centred_s = 0.2;
+};
+
+/// ApproachPhase's waypoints and tolerances.
+struct ApproachPhaseSettings {
+  /// Onto a palm more than this above the tcp (to-human tracks it from beside, level with it):
+  /// up to the over-palm height first, at the tracking distance (ours).
+  double rise_first_above_m = 0.03;
+  /// The rise, and the back-off after a blocked approach, are waypoints: reached within this
+  /// (ours).
+  double waypoint_m = 0.01;
+  /// The back-off ends this long before the phase's time-out at the latest, so the retry is
+  /// not lost to the time-out (ours).
+  double back_off_before_timeout_s = 0.5;
+  /// SF_hand guards the close from this far short of the grasp (ours).
+  double guard_close_within_m = 0.04;
+  /// Over the palm: arrived within this (ours); onto-palm then lowers the object.
+  double over_palm_arrive_m = 0.004;
+};
+
+/// ClosePhase: when the grip is judged (003 §IV-C: a fist is a failed handoff).
+struct ClosePhaseSettings {
+  /// The fingers close for at least this long before the grip is judged (ours).
+  double settle_s = 0.4;
+  /// Settled: the motor effort above this share of grip_force_n says the fingers press on
+  /// something (ours)…
+  double pressing_fraction = 0.5;
+  /// …or they stopped closed, narrower than this (ours).
+  double closed_width_m = 0.003;
+};
+
+/// MovePhase: to a pose computed on entry, at one of the move speeds of EngineSettings.
+struct MoveSettings {
+  /// α of 004 Eq. 2 (ours): the speed cap shapes the move; the gain only ends it crisply.
+  double gain_1_s = 4.0;
+  /// Arrived within this position and this angle (ours).
+  double arrive_m = 0.005;
+  double arrive_rad = 0.05;
+};
+
+/// ReleasePhase (and the safe end's let-go): the fingers are clear of the object once they
+/// have opened past this share of open_width_m, at least this long after the command (ours).
+struct ReleaseSettings {
+  double min_s = 0.5;
+  double open_fraction = 0.8;
+};
+
+/// From-human, WaitReleasePhase (000 §3E): the admittance while both hold, and the gentle pull
+/// toward the robot that tells whether the human still holds.
+struct WaitReleaseSettings {
+  /// The probe's speed. A holding hand balances it with D·v of the admittance (20 N·s/m ×
+  /// 0.08 m/s = 1.6 N, the holding force); a hand that let go does not resist at all (ours).
+  double probe_speed_m_s = 0.08;
+  double damping_ns_m = 20.0;  ///< The admittance while both hold (low: easy to drive; ours).
+  /// Follow a driving hand up to this fast (ours): the human leads here, at a person's calm pace
+  /// (docs/scenarios.md: drives at 0.35 m/s); a slower robot would be dragged, with the force of
+  /// the lag on the person's hand.
+  double max_follow_speed_m_s = 0.4;
+  /// Free once the probe has travelled this far (ours)…
+  double probe_travel_m = 0.02;
+  /// …this long into the phase (ours)…
+  double settle_s = 0.3;
+  /// …with less than this share of the holding force against the probe, and less than
+  /// horizontal_fraction of it horizontally at all (the object's weight is vertical; a driving
+  /// hand pushes harder, in any direction) (ours)…
+  double resisting_fraction = 0.5;
+  double horizontal_fraction = 2.0;
+  /// …and the gripper carrying more than this share of the object's weight: a hand that still
+  /// holds bears part of it, even while it drives the object around (000 §3E: "no applied
+  /// force"; the share ours).
+  double carried_weight_fraction = 0.8;
+};
+
+/// To-human, WaitTakePhase (000 §3E, 002).
+struct WaitTakeSettings {
+  /// The admittance's damping times this (ours): follow the taking hand only slowly, it must
+  /// feel the object.
+  double damping_factor = 3.0;
+  /// Neither pull nor tap counts before this long on the palm (ours): the palm taking the
+  /// object's weight is itself a rise of the upward force.
+  double settle_s = 0.5;
+};
+
+/// To-human, the table pick's waypoints (over-object, to-object).
+struct TablePickSettings {
+  /// Over the object within this is near enough (ours): the touch starts 3 cm above the top and
+  /// the body covers 4.5 cm of it.
+  double over_object_m = 0.01;
+  /// To-object goes back at height first, a waypoint only: within this of it the body is
+  /// behind the near face, and down may begin (ours).
+  double back_waypoint_m = 0.01;
+  /// In front of the object: arrived within this (ours); approach-object then goes in.
+  double in_front_m = 0.004;
+};
+
+/// The safe end (after a failure or a cancel).
+struct SafeEndSettings {
+  /// Stop: at rest once the joint speeds' norm is below this, at least this long into the stop
+  /// (ours; the stop gets its own 0.3 s after a cancel, test_phase_runner).
+  double still_rad_s = 0.01;
+  double stop_min_s = 0.3;
+  /// Let-go: the gripper carries more than this share of the object's weight (objects heavier
+  /// than min_weight_n): the human has let go after all, and opening would drop it (ours).
+  double carried_weight_fraction = 0.7;
+  double min_weight_n = 0.5;
 };
 
 struct EngineSettings {
@@ -69,8 +206,16 @@ struct EngineSettings {
   vision::TargetTrackerParams tracker;
   safety::SafetySettings safety;
   PhaseTimeouts timeouts;
+  // The phases' own thresholds, tolerances and times (engine/task/phases_*.cpp).
+  FindSettings find;
+  TrackSettings track;
+  ApproachPhaseSettings approach_phase;
+  ClosePhaseSettings close_phase;
+  MoveSettings move;
+  ReleaseSettings release;
+  TablePickSettings table_pick;
+  SafeEndSettings safe_end;
 
-  double table_top_z_m = 0.50;  ///< The workcell's table (Workcell::table_top_z_m).
   /// Tries again (back to tracking) this often per episode before giving up.
   int max_retries = 6;
   /// Target lost while tracking: the robot holds still; after this long it looks again from
@@ -110,6 +255,11 @@ struct EngineSettings {
   /// costs ~0.2 s at the approach gain; the stationary trigger often closes first, at ~0.9 mm).
   double arrive_tolerance_m = 0.0005;
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
+  /// Moving off a contact (ours): the object up off the table or out of the giver's hand
+  /// (lift), up from the place (clear), back from the palm (back-off).
+  double leave_speed_m_s = 0.15;
+  /// The safe end's back-away from the human after a failure or a trip (ours).
+  double back_away_speed_m_s = 0.08;
   /// To-human: before the table pick, touch the object's top with the gripper body and take
   /// the grip's height from there (over-object, touch-object): the arm model's error changes
   /// by up to 8 mm vertically between the table view and the pick. Off for objects that must
@@ -120,13 +270,9 @@ struct EngineSettings {
   /// Also let go on a tap (002's shear-force derivative rule). Off by default: the palm taking
   /// the object's weight looks like a tap, and a receiver who never closes would drop it.
   bool release_on_tap = false;
-  /// From-human: the gentle pull toward the robot that tells whether the human still holds
-  /// (see WaitReleasePhase). A holding hand balances it with D·v of the admittance (20 N·s/m ×
-  /// 0.08 m/s = 1.6 N); a hand that let go does not resist at all.
-  double release_probe_speed_m_s = 0.08;
-  double release_damping_ns_m = 20.0;  ///< The admittance while both hold (low: easy to drive).
-  /// Free once the probe has travelled this far with less than half the holding force against it.
-  double release_probe_travel_m = 0.02;
+  /// From-human: the gentle pull toward the robot that tells whether the human still holds.
+  WaitReleaseSettings wait_release;
+  WaitTakeSettings wait_take;  ///< To-human: waiting for the human to take the object.
 
   // The guarded descents (control::GuardedDescentSettings): toward a pose goal at a capped
   // speed until the wrist feels contact, or until the goal is reached without any.
@@ -148,6 +294,15 @@ struct EngineSettings {
       .hold_comparison = control::HoldComparison::AtLeast,
       .tolerance_m = 0.004,
   };
+  /// The touch starts with the body's underside this far above the top seen from the table
+  /// view (ours, measured: the arm model's drift between that view and the pick reached
+  /// 8.4 mm; vision's top is ~1 cm off).
+  double touch_object_clearance_m = 0.03;
+  /// Touching the top, the tcp this far past the near face (ours, for our gripper: the body,
+  /// 2.5–8.5 cm behind the tcp, then lies over the object's first 4.5 cm and the wrist sensor
+  /// behind it, which reaches 1 cm lower, 1.5 cm clear in front of the near face; a sensor that
+  /// struck the top's edge anyway would read it 1 cm high).
+  double touch_object_past_near_face_m = 0.07;
   /// Then up by this, at this speed, to within this, clear of the top before to-object moves
   /// back (ours).
   double touch_object_rise_m = 0.015;

@@ -11,11 +11,13 @@
 #include <string>
 
 #include "engine/control/arm_model.h"
+#include "engine/control/gripper_model.h"
 #include "engine/control/wrist_force.h"
 #include "engine/perception/perception.h"
 #include "engine/robot/robot_link.h"
 #include "engine/task/engine_settings.h"
 #include "engine/task/task_spec.h"
+#include "engine/task/workcell.h"
 
 namespace handover::task {
 
@@ -122,6 +124,8 @@ struct PhaseResult {
 struct PhaseContext {
   const EngineSettings& settings;
   const control::ArmModel& model;
+  const control::GripperModel& gripper;
+  const WorkcellGeometry& workcell;
   const TaskSpec& task;
   Blackboard& board;
   control::WristForceEstimator& force;

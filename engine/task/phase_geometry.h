@@ -5,13 +5,9 @@
 #include <algorithm>
 
 #include "engine/control/arm_model.h"
-#include "engine/vision/grasp_area.h"
+#include "engine/control/gripper_model.h"
 
 namespace handover::task {
-
-/// How far past the object's near face the pad centre (tcp) goes: the pads bear on the front
-/// 4 of their 5 cm (000 Eq. 4's Grip_height), centred.
-inline constexpr double kGraspDepthM = 0.02;
 
 /// Where a held box lies relative to the tcp: the grip is on its upper band near its face, so
 /// its centre is `ahead_m` further along the tool axis and its bottom `below_m` under the tcp.
@@ -19,9 +15,10 @@ struct HeldObjectOffsets {
   double ahead_m;
   double below_m;
 };
-inline HeldObjectOffsets heldObjectOffsets(const Eigen::Vector3d& size_m) {
-  return {std::max(0.0, 0.5 * size_m.x() - kGraspDepthM),
-          std::max(0.02, size_m.z() - vision::kGripBelowTopM)};
+inline HeldObjectOffsets heldObjectOffsets(const control::GripperModel& gripper,
+                                           const Eigen::Vector3d& size_m) {
+  return {std::max(0.0, 0.5 * size_m.x() - gripper.grasp_depth_m),
+          std::max(0.02, size_m.z() - gripper.grip_below_top_m)};
 }
 
 inline Eigen::Isometry3d makePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {

@@ -26,7 +26,7 @@ double tcpSpeed(const PhaseInputs& in) {
 // --- FindTargetPhase ------------------------------------------------------------------------
 
 Eigen::Isometry3d watchPose(const PhaseContext& ctx, const PhaseInputs&) {
-  return makePose(ctx.board.T_world_home.linear(), Eigen::Vector3d(0.25, 0.08, 0.88));
+  return makePose(ctx.board.T_world_home.linear(), ctx.workcell.watch_tcp_m);
 }
 
 Eigen::Isometry3d homePose(const PhaseContext& ctx, const PhaseInputs&) {
@@ -35,7 +35,7 @@ Eigen::Isometry3d homePose(const PhaseContext& ctx, const PhaseInputs&) {
 
 Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs&) {
   Eigen::Isometry3d T = ctx.board.T_world_home;
-  T.translation().z() += 0.30;
+  T.translation().z() += ctx.workcell.home_raise_m;
   return T;
 }
 
@@ -63,11 +63,11 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   if (out.near_human && ctx.board.seen_goal == goal_ && in.target->p_world_skeleton_hand) {
     const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
     Eigen::Vector3d p = *in.target->p_world_skeleton_hand -
-                        R.col(2) * (ctx.settings.tracking_standoff_m + kGraspDepthM);
+                        R.col(2) * (ctx.settings.tracking_standoff_m + ctx.gripper.grasp_depth_m);
     p.x() = std::max(p.x(), watchPose(ctx, in).translation().x());
     if (relook_offset_)
       p += relook_offset_(ctx, in);
-    if ((p - T_world_view_.translation()).norm() > 0.05)
+    if ((p - T_world_view_.translation()).norm() > ctx.settings.find.relook_move_m)
       T_world_view_ = makePose(R, p);
   }
   out.motion = PhaseCommand::Motion::Pose;
@@ -76,8 +76,10 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   const TargetView& target = *in.target;
   // Judge only from the view pose: on the way there the target is seen obliquely or cut by
   // the image border, and Eq. 4 measures a cut object as narrower or wider than it is.
-  const bool at_view = positionError(in.arm->T_world_tcp, T_world_view_) < 0.03 ||
-                       (in.in_phase_s > 3.0 && tcpSpeed(in) < 0.01);  // as close as it gets
+  const FindSettings& find = ctx.settings.find;
+  const bool at_view = positionError(in.arm->T_world_tcp, T_world_view_) < find.at_view_m ||
+                       (in.in_phase_s > find.at_view_after_s &&
+                        tcpSpeed(in) < find.at_view_still_m_s);  // as close as it gets
   if (target.seen)
     ctx.board.seen_goal = goal_;  // from now on, losing it is vision_lost
   if (target.seen && target.stamp_s > last_stamp_s_ && at_view) {
@@ -86,10 +88,10 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
     if (target.graspable)
       (*target.graspable ? graspable_votes_ : not_graspable_votes_) += 1;
   }
-  // Five sightings in a row: one frame's false match (docs/vision.md) is not a target.
+  // Sightings in a row: one frame's false match (docs/vision.md) is not a target.
   if (!target.tracked)
     sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
-  if (sightings_ >= 5) {
+  if (sightings_ >= find.sightings) {
     ctx.board.seen_goal = goal_;
     // 000 Eq. 4 by majority over the sightings (a partly hidden object measures wrongly).
     if (not_graspable_votes_ > graspable_votes_)
@@ -154,10 +156,12 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
       ctx.settings.servo, 1.0);
   out.twist_world.tail<3>() = hold.tail<3>();
 
-  const bool centred = step.zone_xy == 0 && std::abs(step.error_z_m) < 0.03;
+  const bool centred =
+      step.zone_xy == 0 && std::abs(step.error_z_m) < ctx.settings.track.centred_z_m;
   centred_cycles_ = centred ? centred_cycles_ + 1 : 0;
   // 000 §3C: approach only once the hand "doesn't move anymore" and the robot tracks it.
-  if (stability_.stable() && centred_cycles_ * in.dt_s > 0.2 && target.seen)
+  if (stability_.stable() && centred_cycles_ * in.dt_s > ctx.settings.track.centred_s &&
+      target.seen)
     return PhaseResult::success();
   return PhaseResult::running();
 }
@@ -174,7 +178,7 @@ void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   backing_off_ = false;
   const Eigen::Vector3d p_goal = ctx.board.p_world_grasp + offset_(ctx, in);
   const Eigen::Vector3d p_tcp = in.arm->T_world_tcp.translation();
-  rising_ = to_palm_ && p_goal.z() - p_tcp.z() > 0.03;
+  rising_ = to_palm_ && p_goal.z() - p_tcp.z() > ctx.settings.approach_phase.rise_first_above_m;
   p_world_rise_ = Eigen::Vector3d(p_tcp.x(), p_tcp.y(), p_goal.z());
 }
 
@@ -191,8 +195,9 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
     out.max_speed_m_s = ctx.settings.approach_speed_m_s;
     out.retreat = true;
     // Back at the tracking distance (or out of time for it): track the target again.
-    if (positionError(in.arm->T_world_tcp, T_world_back_) < 0.01 ||
-        in.in_phase_s > timeout_s(ctx.settings.timeouts) - 0.5)
+    const ApproachPhaseSettings& s = ctx.settings.approach_phase;
+    if (positionError(in.arm->T_world_tcp, T_world_back_) < s.waypoint_m ||
+        in.in_phase_s > timeout_s(ctx.settings.timeouts) - s.back_off_before_timeout_s)
       return PhaseResult::retry(track_phase_, "the hand blocked the grasp: again, higher");
     return PhaseResult::running();
   }
@@ -224,7 +229,8 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
     // At the tracking distance, not yet toward the hand: the separation to the body scales it.
     out.max_speed_m_s = ctx.settings.transport_speed_m_s;
     out.gain_1_s = ctx.settings.approach_gain_1_s;
-    rising_ = positionError(in.arm->T_world_tcp, out.T_world_goal) > 0.01;
+    rising_ = positionError(in.arm->T_world_tcp, out.T_world_goal) >
+              ctx.settings.approach_phase.waypoint_m;
     return PhaseResult::running();
   }
   const double distance = positionError(in.arm->T_world_tcp, goal);
@@ -232,9 +238,10 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   out.T_world_goal = goal;
   out.max_speed_m_s = ctx.settings.approach_speed_m_s;
   out.gain_1_s = ctx.settings.approach_gain_1_s;
-  out.about_to_close = !to_palm_ && distance < 0.04;
+  out.about_to_close = !to_palm_ && distance < ctx.settings.approach_phase.guard_close_within_m;
   if (to_palm_)
-    return distance < 0.004 ? PhaseResult::success() : PhaseResult::running();
+    return distance < ctx.settings.approach_phase.over_palm_arrive_m ? PhaseResult::success()
+                                                                     : PhaseResult::running();
   // 003 §IV-C: force into the palm (the object pushes back along the tool axis), or still at
   // the target for 0.5 s.
   const Eigen::Vector3d tool_z = in.arm->T_world_tcp.linear().col(2);
@@ -252,7 +259,7 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
     const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
     T_world_back_ = makePose(R, in.arm->T_world_tcp.translation() -
                                     R.col(2) * std::max(0.0, ctx.settings.tracking_standoff_m -
-                                                                 (distance - kGraspDepthM)));
+                                                                 (distance - ctx.gripper.grasp_depth_m)));
     return PhaseResult::running();
   }
   if (reason != control::CloseReason::None || distance < ctx.settings.arrive_tolerance_m) {
@@ -271,11 +278,12 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   out.about_to_close = true;
   out.expect_contact = true;  // the fingers squeeze the object: the wrist feels it, on purpose
   out.near_human = human_holds_;
-  if (in.in_phase_s < 0.4)
+  const ClosePhaseSettings& s = ctx.settings.close_phase;
+  if (in.in_phase_s < s.settle_s)
     return PhaseResult::running();
   // Settled: the motor effort says the fingers press on something, or they stopped closed.
-  const bool pressing = in.state->gripper_force_n > 0.5 * ctx.settings.grip_force_n;
-  if (!pressing && in.state->gripper_width_m > 0.003)
+  const bool pressing = in.state->gripper_force_n > s.pressing_fraction * ctx.settings.grip_force_n;
+  if (!pressing && in.state->gripper_width_m > s.closed_width_m)
     return PhaseResult::running();
   if (control::graspOutcome(in.state->gripper_width_m, 0.0, 0.0) == control::GraspOutcome::Fist) {
     // 003 §IV-C: a fist is a failed handoff. The object moved away (a jerk of the hand): look
@@ -291,15 +299,16 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
 
 // --- MovePhase ------------------------------------------------------------------------------
 
-PhaseResult MovePhase::onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) {
+PhaseResult MovePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  const MoveSettings& s = ctx.settings.move;
   out.motion = PhaseCommand::Motion::Pose;
   out.T_world_goal = goal_;
-  out.max_speed_m_s = speed_;
-  out.gain_1_s = 4.0;  // the speed cap shapes the move; the gain only ends it crisply
+  out.max_speed_m_s = ctx.settings.*speed_;
+  out.gain_1_s = s.gain_1_s;  // the speed cap shapes the move; the gain only ends it crisply
   out.retreat = retreat_;
   out.near_human = near_human_;
-  return reached(in.arm->T_world_tcp, goal_, 0.005, 0.05) ? PhaseResult::success()
-                                                          : PhaseResult::running();
+  return reached(in.arm->T_world_tcp, goal_, s.arrive_m, s.arrive_rad) ? PhaseResult::success()
+                                                                       : PhaseResult::running();
 }
 
 // --- ReleasePhase ---------------------------------------------------------------------------
@@ -309,7 +318,9 @@ PhaseResult ReleasePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Ph
   out.expect_contact = true;
   out.near_human = near_human_;
   out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
-  if (in.in_phase_s > 0.5 && in.state->gripper_width_m > 0.8 * ctx.settings.open_width_m) {
+  const ReleaseSettings& s = ctx.settings.release;
+  if (in.in_phase_s > s.min_s &&
+      in.state->gripper_width_m > s.open_fraction * ctx.settings.open_width_m) {
     ctx.board.holding = false;
     ctx.board.human_holds_too = false;
     return PhaseResult::success();

@@ -149,19 +149,22 @@ class MovePhase : public Phase {
  public:
   using GoalFn = PoseFn;
   enum Flags { kNone = 0, kRetreat = 1, kNearHuman = 2 };
+  /// speed: the EngineSettings field that caps the move (transport_speed_m_s, ...);
   /// kRetreat: moving away from the human (the guard lets it through after a trip);
-  /// kNearHuman: the move starts in the handover zone (SF_body's camera limit does not apply).
-  MovePhase(const char* name, const char* announcement, GoalFn goal, double speed_m_s,
-            int flags = kNone)
+  /// kNearHuman: the move starts in the handover zone (SF_body's camera limit does not apply);
+  /// timeout: the PhaseTimeouts field that bounds it.
+  MovePhase(const char* name, const char* announcement, GoalFn goal, double EngineSettings::*speed,
+            int flags = kNone, double PhaseTimeouts::*timeout = &PhaseTimeouts::transport_s)
       : name_(name),
         announcement_(announcement),
         goal_fn_(goal),
-        speed_(speed_m_s),
+        speed_(speed),
+        timeout_(timeout),
         retreat_(flags & kRetreat),
         near_human_(flags & kNearHuman) {}
   const char* name() const override { return name_; }
   const char* announcement() const override { return announcement_; }
-  double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.*timeout_; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override { goal_ = goal_fn_(ctx, in); }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
 
@@ -169,7 +172,8 @@ class MovePhase : public Phase {
   const char* name_;
   const char* announcement_;
   GoalFn goal_fn_;
-  double speed_;
+  double EngineSettings::*speed_;
+  double PhaseTimeouts::*timeout_;
   bool retreat_;
   bool near_human_;
   Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();

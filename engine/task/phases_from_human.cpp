@@ -13,10 +13,10 @@
 namespace handover::task {
 namespace {
 
-/// The pads' centre goes kGraspDepthM past the near face, along the tool axis — and higher
+/// The pads' centre goes the gripper's grasp depth past the near face, along the tool axis — and higher
 /// once the giver's hand blocked a grasp (Blackboard::grasp_raise_m).
 Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
-  return ctx.board.T_world_home.linear().col(2) * kGraspDepthM +
+  return ctx.board.T_world_home.linear().col(2) * ctx.gripper.grasp_depth_m +
          Eigen::Vector3d::UnitZ() * ctx.board.grasp_raise_m;
 }
 
@@ -30,12 +30,11 @@ class WaitReleasePhase : public Phase {
   const char* announcement() const override { return announce::kHaveItLetGo; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
-    // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small.
-    // The human leads here, at a person's calm pace (docs/scenarios.md: drives at 0.35 m/s); a
-    // slower robot would be dragged, with the force of the lag on the person's hand.
+    // Follow a driving hand readily (000 §3E): a low damping keeps the human's effort small,
+    // and the human leads at a person's pace (WaitReleaseSettings::max_follow_speed_m_s).
     control::AdmittanceSettings a = ctx.settings.admittance;
-    a.damping_ns_m = Eigen::Vector3d::Constant(ctx.settings.release_damping_ns_m);
-    a.max_speed_m_s = 0.4;
+    a.damping_ns_m = Eigen::Vector3d::Constant(ctx.settings.wait_release.damping_ns_m);
+    a.max_speed_m_s = ctx.settings.wait_release.max_follow_speed_m_s;
     admittance_ = control::Admittance(a);
     free_travel_m_ = 0.0;
   }
@@ -50,25 +49,26 @@ class WaitReleasePhase : public Phase {
     const double weight = ctx.task.object.mass_kg * 9.81;
     f_follow.z() = std::copysign(std::max(0.0, std::abs(f.z()) - weight), f.z());
     const Eigen::Vector3d v_follow = admittance_.update(f_follow, in.dt_s);
-    const double probe = ctx.settings.release_probe_speed_m_s;
+    const WaitReleaseSettings& s = ctx.settings.wait_release;
+    const double probe = s.probe_speed_m_s;
     // A holding hand resists the probe with ~D·v; a driving hand pushes harder, in any
     // direction. Free: little force against the probe and little horizontal force at all (the
     // object's weight is vertical) while the probe travels.
     Eigen::Vector3d f_h = f;
     f_h.z() = 0.0;
-    const double holding_force = ctx.settings.release_damping_ns_m * probe;
+    const double holding_force = s.damping_ns_m * probe;
     const double resisting = -f_h.dot(toward_robot);
     // And the gripper carries (nearly) the whole weight: a hand that still holds bears part of
     // it, even while it drives the object around (000 §3E: "no applied force").
-    const bool carries_weight = weight <= 0.0 || f.z() < -0.8 * weight;
-    if (in.in_phase_s > 0.3 && resisting < 0.5 * holding_force &&
-        f_h.norm() < 2.0 * holding_force && carries_weight)
+    const bool carries_weight = weight <= 0.0 || f.z() < -s.carried_weight_fraction * weight;
+    if (in.in_phase_s > s.settle_s && resisting < s.resisting_fraction * holding_force &&
+        f_h.norm() < s.horizontal_fraction * holding_force && carries_weight)
       free_travel_m_ += probe * in.dt_s;
     else
       free_travel_m_ = 0.0;
     out.motion = PhaseCommand::Motion::Twist;
     out.twist_world.head<3>() = v_follow + toward_robot * probe;
-    if (free_travel_m_ >= ctx.settings.release_probe_travel_m) {
+    if (free_travel_m_ >= s.probe_travel_m) {
       ctx.board.human_holds_too = false;
       return PhaseResult::success();
     }
@@ -85,7 +85,7 @@ Eigen::Isometry3d abovePlace(const PhaseContext& ctx, const PhaseInputs&, double
   const PlaceInfo& place = ctx.task.place;
   const double yaw = std::atan2(place.p_world.y(), place.p_world.x());
   const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), yaw);
-  const HeldObjectOffsets held = heldObjectOffsets(ctx.task.object.size_m);
+  const HeldObjectOffsets held = heldObjectOffsets(ctx.gripper, ctx.task.object.size_m);
   Eigen::Vector3d p = place.p_world - R.col(2) * held.ahead_m;
   p.z() += held.below_m + clearance_m;
   return makePose(R, p);
@@ -142,7 +142,8 @@ Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {
 PhaseList fromHumanPhases() {
   PhaseList phases;
   // Home faces the person: raising from it is a move in front of the human.
-  phases.add<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman);
+  phases.add<MovePhase>("raise", nullptr, &raisedHome, &EngineSettings::transport_speed_m_s,
+                        MovePhase::kNearHuman);
   const PhaseRef find = phases.add<FindTargetPhase>("find-object", announce::kHoldObjectOut,
                                                     perception::Goal::CarriedObject, &watchPose);
   const PhaseRef track =
@@ -152,13 +153,16 @@ PhaseList fromHumanPhases() {
                             track);
   phases.add<ClosePhase>(true, perception::Goal::CarriedObject, track);
   phases.add<WaitReleasePhase>();
-  phases.add<MovePhase>("lift", nullptr, &liftBack, 0.15,
+  phases.add<MovePhase>("lift", nullptr, &liftBack, &EngineSettings::leave_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);
-  phases.add<MovePhase>("carry", announce::kPuttingItAway, &overPlace, 0.25);
+  phases.add<MovePhase>("carry", announce::kPuttingItAway, &overPlace,
+                        &EngineSettings::transport_speed_m_s);
   phases.add<PutDownPhase>();
   phases.add<ReleasePhase>(nullptr, false);
-  phases.add<MovePhase>("clear", nullptr, &upFromPlace, 0.15);
-  phases.add<MovePhase>("home", announce::kGoingHome, &homePose, 0.25);
+  phases.add<MovePhase>("clear", nullptr, &upFromPlace, &EngineSettings::leave_speed_m_s);
+  phases.add<MovePhase>("home", announce::kGoingHome, &homePose,
+                        &EngineSettings::transport_speed_m_s, MovePhase::kNone,
+                        &PhaseTimeouts::home_s);
   phases.check();
   return phases;
 }

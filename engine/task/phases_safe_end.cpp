@@ -12,11 +12,12 @@ namespace {
 class StopPhase : public Phase {
  public:
   const char* name() const override { return "stop"; }
-  double timeout_s(const PhaseTimeouts&) const override { return 5.0; }
-  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand&) override {
+  double timeout_s(const PhaseTimeouts& t) const override { return t.stop_s; }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand&) override {
     // Hold until the arm has come to rest.
-    const bool still = in.state->qd.norm() < 0.01;
-    return in.in_phase_s > 0.3 && still ? PhaseResult::success() : PhaseResult::running();
+    const SafeEndSettings& s = ctx.settings.safe_end;
+    const bool still = in.state->qd.norm() < s.still_rad_s;
+    return in.in_phase_s > s.stop_min_s && still ? PhaseResult::success() : PhaseResult::running();
   }
 };
 
@@ -31,13 +32,17 @@ class LetGoIfSharedPhase : public Phase {
       return PhaseResult::success();
     // The gripper carries the object's whole weight: the human has let go after all, and
     // opening would drop it. Keep it (the operator decides where it goes).
+    const SafeEndSettings& s = ctx.settings.safe_end;
     const double weight = ctx.task.object.mass_kg * 9.81;
-    if (weight > 0.5 && in.f_ext_world.z() < -0.7 * weight) {
+    if (weight > s.min_weight_n && in.f_ext_world.z() < -s.carried_weight_fraction * weight) {
       ctx.board.human_holds_too = false;
       return PhaseResult::success();
     }
     out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
-    if (in.in_phase_s > 0.5 && in.state->gripper_width_m > 0.8 * ctx.settings.open_width_m) {
+    // As ReleasePhase: the fingers clear of the object.
+    const ReleaseSettings& release = ctx.settings.release;
+    if (in.in_phase_s > release.min_s &&
+        in.state->gripper_width_m > release.open_fraction * ctx.settings.open_width_m) {
       ctx.board.holding = false;
       ctx.board.human_holds_too = false;
       return PhaseResult::success();
@@ -69,7 +74,7 @@ PhaseList safeEndPhases() {
   phases.add<LetGoIfSharedPhase>();
   // It stays backed away: after a trip only motion away from the human passes the guard, and
   // the way home is down and toward the table. The operator sends it home once it is clear.
-  phases.add<MovePhase>("back-away", nullptr, &backAway, 0.08,
+  phases.add<MovePhase>("back-away", nullptr, &backAway, &EngineSettings::back_away_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);
   phases.check();
   return phases;

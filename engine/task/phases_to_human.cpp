@@ -18,8 +18,11 @@ namespace {
 /// Looks at the table from above its near edge, the tool pitched down (a tool pointing
 /// straight down runs the RX90's wrist into J5's limit).
 Eigen::Isometry3d tableView(const PhaseContext& ctx, const PhaseInputs&) {
-  const Eigen::Vector3d look_at(0.50, 0.62, ctx.settings.table_top_z_m);
-  const Eigen::Vector3d p_tcp(0.30, 0.18, ctx.settings.table_top_z_m + 0.40);
+  const WorkcellGeometry& cell = ctx.workcell;
+  const Eigen::Vector3d look_at(cell.table_view_look_at_xy_m.x(), cell.table_view_look_at_xy_m.y(),
+                                cell.table_top_z_m);
+  const Eigen::Vector3d p_tcp(cell.table_view_tcp_xy_m.x(), cell.table_view_tcp_xy_m.y(),
+                              cell.table_top_z_m + cell.table_view_above_table_m);
   const Eigen::Vector3d d = look_at - p_tcp;
   const double yaw = std::atan2(d.y(), d.x());
   const double pitch = std::atan2(-d.z(), d.head<2>().norm());
@@ -34,32 +37,23 @@ double pickYaw(const Eigen::Vector3d& p) {
 Eigen::Isometry3d pickPose(const PhaseContext& ctx, double standoff_m, double lift_m) {
   const Eigen::Vector3d p_grasp = ctx.board.p_world_object_pick;
   const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), pickYaw(p_grasp));
-  Eigen::Vector3d p = p_grasp + R.col(2) * (kGraspDepthM - standoff_m);
+  Eigen::Vector3d p = p_grasp + R.col(2) * (ctx.gripper.grasp_depth_m - standoff_m);
   p.z() += lift_m;
   return makePose(R, p);
 }
 
-/// The gripper body's underside below the tool axis (the engine's drawing of its gripper, as
-/// sim/physics/arm_geometry.cpp builds it: an 8 cm-tall body): the lowest part ahead of the
-/// wrist sensor, what touches an object's top. (Touching with the closed pads instead, which
-/// lie on the axis, read the top 6.3 mm low even with the exact arm model.)
-constexpr double kBodyBelowAxisM = 0.04;
-/// Touching the top, the tcp this far past the near face: the body (2.5–8.5 cm behind the tcp)
-/// then lies over the object's first 4.5 cm and the wrist sensor behind it, which reaches 1 cm
-/// lower, 1.5 cm clear in front of the near face. A sensor that struck the top's edge anyway
-/// would read it 1 cm high.
-constexpr double kTouchPastNearFaceM = 0.07;
-/// The body's underside starts this far above the top seen from the table view (the arm
-/// model's drift between that view and the pick measured up to 8.4 mm; vision's top ~1 cm).
-constexpr double kTouchClearanceM = 0.03;
+// The touch goes down with the gripper body's underside (GripperModel::body_below_axis_m), the
+// lowest part ahead of the wrist sensor: touching with the closed pads instead, which lie on the
+// axis, read the top 6.3 mm low even with the exact arm model.
 
 /// Above the table object, the tool level and turned toward it, the body's underside
-/// kTouchClearanceM above its top.
+/// EngineSettings::touch_object_clearance_m above its top.
 Eigen::Isometry3d overObjectTop(const PhaseContext& ctx) {
   const Eigen::Vector3d p_grasp = ctx.board.p_world_object_pick;
   const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), pickYaw(p_grasp));
-  Eigen::Vector3d p = p_grasp + R.col(2) * kTouchPastNearFaceM;
-  p.z() += vision::kGripBelowTopM + kBodyBelowAxisM + kTouchClearanceM;
+  Eigen::Vector3d p = p_grasp + R.col(2) * ctx.settings.touch_object_past_near_face_m;
+  p.z() += ctx.gripper.grip_below_top_m + ctx.gripper.body_below_axis_m +
+           ctx.settings.touch_object_clearance_m;
   return makePose(R, p);
 }
 
@@ -86,10 +80,10 @@ class OverObjectPhase : public Phase {
     if (!ctx.settings.touch_object_top)
       return PhaseResult::success();
     poseNearTableObject(ctx, overObjectTop(ctx), ctx.settings.transport_speed_m_s, out);
-    // Within 1 cm is near enough: the touch starts 3 cm above the top and the body covers
-    // 4.5 cm of it.
-    return reached(in.arm->T_world_tcp, out.T_world_goal, 0.01) ? PhaseResult::success()
-                                                                : PhaseResult::running();
+    // Near enough (TablePickSettings::over_object_m): the touch starts 3 cm above the top.
+    return reached(in.arm->T_world_tcp, out.T_world_goal, ctx.settings.table_pick.over_object_m)
+               ? PhaseResult::success()
+               : PhaseResult::running();
   }
 };
 
@@ -108,9 +102,10 @@ class TouchObjectPhase : public Phase {
     control::GuardedDescentGoal goal;
     goal.T_world_goal = in.arm->T_world_tcp;
     // As far below the top seen as above; slow from just above where the top could be (the
-    // body's underside starts kTouchClearanceM over the top seen).
-    goal.T_world_goal.translation().z() -= 2.0 * kTouchClearanceM;
-    goal.z_world_slow_from_m = in.arm->T_world_tcp.translation().z() - kTouchClearanceM;
+    // body's underside starts touch_object_clearance_m over the top seen).
+    const double clearance_m = ctx.settings.touch_object_clearance_m;
+    goal.T_world_goal.translation().z() -= 2.0 * clearance_m;
+    goal.z_world_slow_from_m = in.arm->T_world_tcp.translation().z() - clearance_m;
     control::startGuardedDescent(ctx.settings.touch_object, goal, in.f_ext_world.head<3>(),
                                  descent_);
     rising_ = false;
@@ -130,8 +125,8 @@ class TouchObjectPhase : public Phase {
                                     in.f_ext_world.head<3>(), in.dt_s);
     poseNearTableObject(ctx, descent_.goal.T_world_goal, descent_.max_speed_m_s, out);
     if (status == control::DescentStatus::Contact) {
-      const double top_z = in.arm->T_world_tcp.translation().z() - kBodyBelowAxisM;
-      const double pick_z = top_z - vision::kGripBelowTopM;
+      const double top_z = in.arm->T_world_tcp.translation().z() - ctx.gripper.body_below_axis_m;
+      const double pick_z = top_z - ctx.gripper.grip_below_top_m;
       if (std::abs(pick_z - ctx.board.p_world_object_pick.z()) <= ctx.settings.touch_object_gate_m)
         ctx.board.p_world_object_pick.z() = pick_z;
     }
@@ -163,16 +158,18 @@ class ToObjectPhase : public Phase {
                   : 0.0;  // straight from the table view
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
-    // Back at height first, a waypoint only: within 1 cm of it the body is behind the near
-    // face, and down may begin.
-    if (lift_m_ > 0.0 && reached(in.arm->T_world_tcp, pickPose(ctx, kStandoffM, lift_m_), 0.01))
+    // Back at height first, a waypoint only: near it the body is behind the near face, and
+    // down may begin.
+    const TablePickSettings& pick = ctx.settings.table_pick;
+    if (lift_m_ > 0.0 &&
+        reached(in.arm->T_world_tcp, pickPose(ctx, kStandoffM, lift_m_), pick.back_waypoint_m))
       lift_m_ = 0.0;
     poseNearTableObject(ctx, pickPose(ctx, kStandoffM, lift_m_), ctx.settings.transport_speed_m_s,
                         out);
     if (lift_m_ > 0.0)
       return PhaseResult::running();
-    return reached(in.arm->T_world_tcp, out.T_world_goal, 0.004) ? PhaseResult::success()
-                                                                 : PhaseResult::running();
+    return reached(in.arm->T_world_tcp, out.T_world_goal, pick.in_front_m) ? PhaseResult::success()
+                                                                           : PhaseResult::running();
   }
 
  private:
@@ -214,13 +211,13 @@ class SurfaceGraspApproachPhase : public Phase {
 
 /// Straight up from the table, clear of the other objects (the tallest stands 0.27 m).
 Eigen::Isometry3d liftObject(const PhaseContext& ctx, const PhaseInputs&) {
-  return pickPose(ctx, 0.05, 0.33);
+  return pickPose(ctx, 0.05, ctx.workcell.lift_from_table_m);
 }
 
 /// The palm goes under the object's centre, its surface 1 cm below the object's bottom.
 Eigen::Vector3d overPalm(const PhaseContext& ctx, const PhaseInputs&) {
   const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
-  const HeldObjectOffsets held = heldObjectOffsets(ctx.task.object.size_m);
+  const HeldObjectOffsets held = heldObjectOffsets(ctx.gripper, ctx.task.object.size_m);
   // The tracked hand point is the palm's middle, ~1.5 cm under its surface.
   return -R.col(2) * held.ahead_m + Eigen::Vector3d(0, 0, held.below_m + 0.015 + 0.03);
 }
@@ -252,14 +249,14 @@ Eigen::Vector3d trackBesidePalm(const PhaseContext& ctx, const PhaseInputs&) {
 Eigen::Isometry3d watchHandFromBeside(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = watchPose(ctx, in);
   T.translation() += kBesidePalmM * imageRightInWorld(ctx);
-  T.translation().z() = 0.80;
+  T.translation().z() = ctx.workcell.receiver_watch_z_m;
   return T;
 }
 
 /// From the table to the human high and from behind: the held object must not sweep through
 /// the space where the human's hand is waiting.
 Eigen::Isometry3d highWaypoint(const PhaseContext& ctx, const PhaseInputs&) {
-  return makePose(ctx.board.T_world_home.linear(), Eigen::Vector3d(0.40, 0.05, 1.05));
+  return makePose(ctx.board.T_world_home.linear(), ctx.workcell.handover_waypoint_m);
 }
 
 /// Lowers the object onto the palm until the palm bears it (the object's weight leaves the
@@ -301,7 +298,7 @@ class WaitTakePhase : public Phase {
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
     control::AdmittanceSettings a = ctx.settings.admittance;
-    a.damping_ns_m *= 3.0;  // follow the taking hand only slowly: it must feel the object
+    a.damping_ns_m *= ctx.settings.wait_take.damping_factor;  // the taking hand must feel it
     admittance_ = control::Admittance(a);
     control::PullReleaseSettings pull;
     pull.pull_force_n = ctx.settings.release_pull_n;
@@ -310,7 +307,7 @@ class WaitTakePhase : public Phase {
     tap_ = control::TapDetector(ctx.settings.tap);
     release_on_tap_ = ctx.settings.release_on_tap;
   }
-  PhaseResult onRunning(PhaseContext&, const PhaseInputs& in, PhaseCommand& out) override {
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     out.near_human = true;
     out.expect_contact = true;
     const Eigen::Vector3d f = in.f_ext_world.head<3>();
@@ -322,7 +319,7 @@ class WaitTakePhase : public Phase {
     const bool tapped = tap_.update(in.now_s, f) && release_on_tap_;
     // The palm taking the object's weight is itself a rise of the upward force: the tap (002)
     // counts only once the robot has rested on the palm for a moment.
-    if (in.in_phase_s < 0.5) {
+    if (in.in_phase_s < ctx.settings.wait_take.settle_s) {
       tap_.reset();
       pull_.reset();
       return PhaseResult::running();
@@ -349,7 +346,8 @@ Eigen::Isometry3d backOff(const PhaseContext&, const PhaseInputs& in) {
 PhaseList toHumanPhases() {
   PhaseList phases;
   // Home faces the person: raising from it is a move in front of the human.
-  phases.add<MovePhase>("raise", nullptr, &raisedHome, 0.25, MovePhase::kNearHuman);
+  phases.add<MovePhase>("raise", nullptr, &raisedHome, &EngineSettings::transport_speed_m_s,
+                        MovePhase::kNearHuman);
   phases.add<FindTargetPhase>("find-object", announce::kLookingForObject,
                               perception::Goal::SurfaceObject, &tableView);
   phases.add<OverObjectPhase>();
@@ -357,10 +355,11 @@ PhaseList toHumanPhases() {
   phases.add<ToObjectPhase>();
   phases.add<SurfaceGraspApproachPhase>();
   phases.add<ClosePhase>(false, perception::Goal::SurfaceObject, std::nullopt);
-  phases.add<MovePhase>("lift", announce::kBringingIt, &liftObject, 0.15);
+  phases.add<MovePhase>("lift", announce::kBringingIt, &liftObject,
+                        &EngineSettings::leave_speed_m_s);
   // High and from behind: straight from the table to the watch pose folds the elbow into J3's
   // limit and sweeps the object past the waiting hand.
-  phases.add<MovePhase>("to-human", nullptr, &highWaypoint, 0.25);
+  phases.add<MovePhase>("to-human", nullptr, &highWaypoint, &EngineSettings::transport_speed_m_s);
   const PhaseRef find_hand =
       phases.add<FindTargetPhase>("find-hand", announce::kHoldHandOut,
                                   perception::Goal::LoadFreeHand, &watchHandFromBeside,
@@ -373,9 +372,11 @@ PhaseList toHumanPhases() {
   phases.add<OntoPalmPhase>();
   phases.add<WaitTakePhase>();
   phases.add<ReleasePhase>(nullptr, true);
-  phases.add<MovePhase>("back-off", nullptr, &backOff, 0.15,
+  phases.add<MovePhase>("back-off", nullptr, &backOff, &EngineSettings::leave_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);
-  phases.add<MovePhase>("home", announce::kGoingHome, &homePose, 0.25);
+  phases.add<MovePhase>("home", announce::kGoingHome, &homePose,
+                        &EngineSettings::transport_speed_m_s, MovePhase::kNone,
+                        &PhaseTimeouts::home_s);
   phases.check();
   return phases;
 }

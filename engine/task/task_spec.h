@@ -25,7 +25,7 @@ struct PlaceInfo {
   int id = -1;
   std::string name;
   Eigen::Vector3d p_world = Eigen::Vector3d::Zero();  ///< Centre of the spot on the surface.
-  std::string description;  ///< places.json's, for the operator (may be empty).
+  std::string description;  ///< workcell.json's, for the operator (may be empty).
 };
 
 struct TaskSpec {

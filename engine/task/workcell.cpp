@@ -9,6 +9,7 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "engine/control/strict_json.h"
 #include "engine/resources.h"
 
 namespace handover::task {
@@ -73,6 +74,74 @@ Eigen::Vector3d vector3(const std::filesystem::path& file, const QString& where,
   return out;
 }
 
+Eigen::Vector2d vector2(control::StrictObject& o, const char* key) {
+  const QJsonValue v = o.value(key);
+  const QJsonArray a = v.toArray();
+  if (!v.isArray() || a.size() != 2 || !a[0].isDouble() || !a[1].isDouble())
+    o.fail(key, "must be an array of 2 numbers");
+  return {a[0].toDouble(), a[1].toDouble()};
+}
+
+void checkReach(control::StrictObject& o, const WorkcellGeometry& g, const std::string& field,
+                const Eigen::Vector3d& p_world) {
+  if ((p_world - g.reach_shoulder_m).norm() > g.reach_max_radius_m)
+    o.fail(field, "lies beyond the robot's reach (reach.max_radius_m from reach.shoulder_m)");
+}
+
+WorkcellGeometry readWorkcellFile(const std::filesystem::path& file,
+                                  std::vector<PlaceInfo>& places) {
+  control::StrictObject root(control::readJsonObject(file, "workcell"), file.string(), "");
+  (void)root.number("format");
+  (void)root.string("comment");
+  (void)root.string("units");
+  WorkcellGeometry g;
+  control::StrictObject table = root.object("table");
+  g.table_top_z_m = table.number("top_z_m");
+  g.table_footprint_m =
+      Eigen::AlignedBox2d(vector2(table, "footprint_min_m"), vector2(table, "footprint_max_m"));
+  table.rejectUnknown();
+  const QJsonArray boxes = root.array("static_boxes");
+  for (int i = 0; i < boxes.size(); ++i) {
+    control::StrictObject box = root.element(boxes, "static_boxes", i);
+    (void)box.string("name");
+    g.static_boxes_m.emplace_back(box.vector<3>("min_m"), box.vector<3>("max_m"));
+    box.rejectUnknown();
+  }
+  control::StrictObject view = root.object("table_view");
+  g.table_view_tcp_xy_m = vector2(view, "tcp_xy_m");
+  g.table_view_above_table_m = view.number("above_table_m");
+  g.table_view_look_at_xy_m = vector2(view, "look_at_xy_m");
+  view.rejectUnknown();
+  g.watch_tcp_m = root.vector<3>("watch_tcp_m");
+  g.receiver_watch_z_m = root.number("receiver_watch_z_m");
+  g.handover_waypoint_m = root.vector<3>("handover_waypoint_m");
+  g.home_raise_m = root.number("home_raise_m");
+  g.lift_from_table_m = root.number("lift_from_table_m");
+  control::StrictObject reach = root.object("reach");
+  g.reach_shoulder_m = reach.vector<3>("shoulder_m");
+  g.reach_max_radius_m = reach.number("max_radius_m");
+  reach.rejectUnknown();
+  const QJsonArray places_json = root.array("places");
+  for (int i = 0; i < places_json.size(); ++i) {
+    control::StrictObject o = root.element(places_json, "places", i);
+    PlaceInfo place;
+    place.id = static_cast<int>(o.number("id"));
+    place.name = o.string("name");
+    place.p_world = o.vector<3>("position_m");
+    place.description = o.string("description");
+    o.rejectUnknown();
+    checkReach(root, g, "places[" + std::to_string(i) + "].position_m", place.p_world);
+    places.push_back(std::move(place));
+  }
+  root.rejectUnknown();
+  checkReach(root, g, "watch_tcp_m", g.watch_tcp_m);
+  checkReach(root, g, "handover_waypoint_m", g.handover_waypoint_m);
+  checkReach(root, g, "table_view.tcp_xy_m",
+             {g.table_view_tcp_xy_m.x(), g.table_view_tcp_xy_m.y(),
+              g.table_top_z_m + g.table_view_above_table_m});
+  return g;
+}
+
 }  // namespace
 
 const char* taskKindName(TaskKind kind) {
@@ -112,20 +181,7 @@ Workcell loadWorkcell(const std::filesystem::path& dir) {
                             .cwiseMin(1.0);
     cell.objects.push_back(std::move(info));
   }
-  const auto places_file = dir / "places.json";
-  const QJsonArray places = readArray(places_file, "places");
-  for (qsizetype i = 0; i < places.size(); ++i) {
-    const QJsonObject o = places[i].toObject();
-    const QString where = QStringLiteral("places[%1]").arg(i);
-    if (!o.value("id").isDouble() || !o.value("name").isString())
-      fail(places_file, where, QStringLiteral("needs a numeric id and a name"));
-    PlaceInfo place;
-    place.id = o.value("id").toInt();
-    place.name = o.value("name").toString().toStdString();
-    place.p_world = vector3(places_file, where + ".position_m", o.value("position_m"), 3);
-    place.description = o.value("description").toString().toStdString();
-    cell.places.push_back(std::move(place));
-  }
+  cell.geometry = readWorkcellFile(dir / "workcell.json", cell.places);
   return cell;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
-// The engine's description of its workcell: the object database and the named places, read
-// from shipped resources (the same files a real installation edits), never from the simulator.
+// The engine's description of its workcell: the object database (objects.json), the named
+// places and the cell's geometry (workcell.json: the table, the view poses, the waypoints, the
+// robot's reach), read from shipped resources — the same files a real installation edits —
+// never from the simulator.
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -11,18 +15,39 @@
 
 namespace handover::task {
 
+/// The cell's fixed geometry, world = the robot's base frame (workcell.json says why each is
+/// where it is). Nothing here depends on where a person stands: the phases compute every pose
+/// about a person from what the robot perceives, and use these only as where to look first.
+struct WorkcellGeometry {
+  double table_top_z_m = 0.0;
+  Eigen::AlignedBox2d table_footprint_m;
+  /// What stands still in the cell (SF_body's depth check does not take it for a person).
+  std::vector<Eigen::AlignedBox3d> static_boxes_m;
+  Eigen::Vector2d table_view_tcp_xy_m = Eigen::Vector2d::Zero();
+  double table_view_above_table_m = 0.0;
+  Eigen::Vector2d table_view_look_at_xy_m = Eigen::Vector2d::Zero();
+  Eigen::Vector3d watch_tcp_m = Eigen::Vector3d::Zero();
+  double receiver_watch_z_m = 0.0;
+  Eigen::Vector3d handover_waypoint_m = Eigen::Vector3d::Zero();
+  double home_raise_m = 0.0;
+  double lift_from_table_m = 0.0;
+  Eigen::Vector3d reach_shoulder_m = Eigen::Vector3d::Zero();
+  double reach_max_radius_m = 0.0;
+};
+
 struct Workcell {
   std::vector<ObjectInfo> objects;
   std::vector<PlaceInfo> places;
-  double table_top_z_m = 0.50;
+  WorkcellGeometry geometry;
 
   /// By id (digits) or name (case-insensitive).
   const ObjectInfo* findObject(std::string_view id_or_name) const;
   const PlaceInfo* findPlace(std::string_view id_or_name) const;
 };
 
-/// Reads objects.json and places.json from `dir` (default resourceDir()). Throws
-/// std::runtime_error naming the file and the field on any problem.
+/// Reads objects.json and workcell.json from `dir` (default resourceDir()). Throws
+/// std::runtime_error naming the file and the field on any problem (workcell.json strictly: a
+/// missing or unknown field, a place or view out of the robot's reach).
 Workcell loadWorkcell(const std::filesystem::path& dir);
 Workcell loadWorkcell();
 

@@ -15,9 +15,10 @@
 namespace handover::vision {
 
 /// On an object taller than the pads, how far below its top the pads' centre (the tcp) goes:
-/// half the pads' 5 cm length (arm_params.h) and 5 mm, so their upper edge stays 5 mm on it.
-/// One rule for vision's table grasp point and the engine's held-object geometry; the
-/// simulator's true grasp centre comes to the same from its own pads (truth_perception.cpp).
+/// half the pads' 5 cm length and 5 mm, so their upper edge stays 5 mm on it. Vision's default
+/// for standalone use (handover-vision, tests); in an episode the runner passes the engine's
+/// GripperModel::grip_below_top_m (resources/robot/gripper.json), so vision's table grasp point
+/// and the engine's held-object geometry follow one file.
 inline constexpr double kGripBelowTopM = 0.03;
 
 struct GripperGeometry {

@@ -29,7 +29,7 @@ ParsedOptions parseConsoleOptions(const QStringList& arguments) {
   const QCommandLineOption object(QStringLiteral("object"),
                                   "Object ID or name (resources/objects.json).", "OBJ");
   const QCommandLineOption place(QStringLiteral("place"),
-                                 "Target place ID or name (resources/places.json).", "PLACE");
+                                 "Target place ID or name (resources/workcell.json).", "PLACE");
   const QCommandLineOption seed(QStringLiteral("seed"), "Random seed of the scenario.", "N");
   const QCommandLineOption perception(QStringLiteral("perception"), "vision (default) or truth.",
                                       "MODE");

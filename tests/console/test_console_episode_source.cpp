@@ -95,7 +95,9 @@ class ScriptedSource : public runner::EpisodeSource {
       : script_(std::move(script)),
         model_(control::loadArmModel(control::defaultArmModelPath())),
         link_(model_),
-        engine_(link_, perception_, model_) {
+        engine_(link_, perception_, model_,
+                control::loadGripperModel(control::defaultGripperModelPath()),
+                task::loadWorkcell().geometry) {
     spec_.kind = task::TaskKind::FromHuman;
     spec_.object.id = 7;
     spec_.object.name = "scripted box";

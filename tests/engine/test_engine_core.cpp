@@ -2,13 +2,18 @@
 // input checking, determinism, and one episode of each task checked against the simulator's
 // truth (ground-truth perception: seconds, not minutes).
 
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/control/gripper_model.h"
 #include "engine/task/workcell.h"
 #include "runner/csv_recorder.h"
 #include "runner/episode.h"
@@ -45,7 +50,8 @@ class TestEngineCore : public QObject {
     QVERIFY(cell.findObject("no-such-thing") == nullptr);
     // A cylinder's size is its diameter twice, then its height.
     QCOMPARE(cell.findObject("blue-mug")->size_m.y(), 0.078);
-    // The engine's places file and the simulator's scene agree (one workcell, two readers).
+    // The engine's workcell file and the simulator's scene agree (one workcell, two readers).
+    QCOMPARE(cell.geometry.table_top_z_m, sim::kTableTopZ);
     QCOMPARE(cell.places.size(), sim::places().size());
     for (const sim::Place& p : sim::places()) {
       const task::PlaceInfo* mine = cell.findPlace(std::string(p.name));
@@ -53,6 +59,71 @@ class TestEngineCore : public QObject {
       QCOMPARE(mine->id, p.id);
       QVERIFY((mine->p_world - p.position_world).norm() < 1e-9);
     }
+  }
+
+  void badWorkcellOrGripperFilesNameTheField_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("from");
+    QTest::addColumn<QString>("to");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("missing field") << "workcell.json"
+                                   << "\"home_raise_m\": 0.30,"
+                                   << ""
+                                   << "field 'home_raise_m' is missing";
+    QTest::newRow("unknown field") << "workcell.json"
+                                   << "\"home_raise_m\""
+                                   << "\"home_rise_m\": 0.3, \"home_raise_m\""
+                                   << "field 'home_rise_m' is unknown";
+    QTest::newRow("place out of reach")
+        << "workcell.json"
+        << "[0.30, -0.65, 0.45]"
+        << "[3.0, -0.65, 0.45]"
+        << "field 'places[2].position_m' lies beyond the robot's reach";
+    QTest::newRow("view out of reach") << "workcell.json"
+                                       << "\"above_table_m\": 0.40"
+                                       << "\"above_table_m\": 2.40"
+                                       << "field 'table_view.tcp_xy_m' lies beyond";
+    QTest::newRow("grip wider than the opening")
+        << "robot/gripper.json"
+        << "\"grip_width_m\": 0.09"
+        << "\"grip_width_m\": 0.12"
+        << "field 'grip_width_m' must not exceed max_opening_m";
+    QTest::newRow("negative size") << "robot/gripper.json"
+                                   << "\"grasp_depth_m\": 0.02"
+                                   << "\"grasp_depth_m\": -0.02"
+                                   << "field 'grasp_depth_m' must be positive";
+  }
+  void badWorkcellOrGripperFilesNameTheField() {
+    QFETCH(QString, file);
+    QFETCH(QString, from);
+    QFETCH(QString, to);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString source = QStringLiteral(HANDOVER_RESOURCE_DIR "/") + file;
+    const QString target = dir.filePath(file);
+    QDir().mkpath(QFileInfo(target).path());
+    QFile in(source);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QString text = QString::fromUtf8(in.readAll());
+    QVERIFY2(text.contains(from), qPrintable(from));
+    text.replace(from, to);
+    QFile out(target);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(text.toUtf8());
+    out.close();
+    QFile::copy(QStringLiteral(HANDOVER_RESOURCE_DIR "/objects.json"),
+                dir.filePath("objects.json"));
+    std::string error;
+    try {
+      if (file == "workcell.json")
+        (void)task::loadWorkcell(dir.path().toStdString());
+      else
+        (void)control::loadGripperModel(target.toStdString());
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    QVERIFY2(QString::fromStdString(error).contains(expected), error.c_str());
+    QVERIFY2(QString::fromStdString(error).contains(QFileInfo(file).fileName()), error.c_str());
   }
 
   void badInputNamesTheOption_data() {

@@ -52,6 +52,8 @@ class ScriptedPhase final : public task::Phase {
 struct Fixture {
   task::EngineSettings settings;
   control::ArmModel model;
+  control::GripperModel gripper;
+  task::WorkcellGeometry workcell;
   task::TaskSpec task;
   task::Blackboard board;
   control::WristForceEstimator force{control::ToolMass{}};
@@ -60,7 +62,7 @@ struct Fixture {
   task::TargetView target;
   std::optional<Skeleton> skeleton;
   task::EpisodeRecord record;
-  task::PhaseContext ctx{settings, model, task, board, force};
+  task::PhaseContext ctx{settings, model, gripper, workcell, task, board, force};
 
   task::PhaseInputs inputs(double now_s, const task::PhaseRunner& runner) {
     task::PhaseInputs in;
@@ -207,7 +209,8 @@ class TestPhaseRunner : public QObject {
     task::EngineSettings settings;
     task::Engine engine(link, perception,
                         control::loadArmModel(HANDOVER_RESOURCE_DIR "/robot/arm_model.json"),
-                        settings);
+                        control::loadGripperModel(control::defaultGripperModelPath()),
+                        task::loadWorkcell().geometry, settings);
     link.state_.q = sim::ArmParams{}.home_q;
     link.state_.gripper_width_m = settings.open_width_m;
     link.state_.wrench_sensor = (Wrench() << 0.0, 0.0, -9.0, 0.0, 0.0, 0.0).finished();

@@ -36,7 +36,8 @@ Run run(bool zero_force_loop, const Eigen::Vector3d& f_world, double push_s) {
   settings.zero_force_loop = zero_force_loop;
   task::Engine engine(link, perception,
                       control::loadArmModel(HANDOVER_RESOURCE_DIR "/robot/arm_model.json"),
-                      settings);
+                      control::loadGripperModel(control::defaultGripperModelPath()),
+                      task::loadWorkcell().geometry, settings);
   link.state_.q = sim::ArmParams{}.home_q;
   link.state_.gripper_width_m = settings.open_width_m;
   const Wrench w_rest = (Wrench() << 0.0, 0.0, -9.0, 0.0, 0.0, 0.0).finished();

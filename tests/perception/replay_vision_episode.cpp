@@ -207,9 +207,9 @@ int main(int argc, char** argv) {
   sim::SimRobotLink link(world, link_options);
   ComparingPerception perception(world, out);
   task::EngineSettings settings;
-  settings.table_top_z_m = cell.table_top_z_m;
   task::Engine engine(link, perception, control::loadArmModel(control::defaultArmModelPath()),
-                      settings);
+                      control::loadGripperModel(control::defaultGripperModelPath()),
+                      cell.geometry, settings);
   const int steps =
       std::max(1, static_cast<int>(std::lround(settings.control_period_s / world.dt_s())));
   const double end_s = argc > 3 ? std::stod(argv[3]) : scenario.duration_s;
