@@ -63,36 +63,32 @@ JointModel readJoint(StrictObject o) {
 
 }  // namespace
 
-Vector6d ArmModel::lowerLimits() const {
+namespace {
+
+/// One field of every joint, as a vector.
+Vector6d perJoint(const std::array<JointModel, kArmJoints>& joints, double JointModel::*field) {
   Vector6d v;
-  for (int i = 0; i < kArmJoints; ++i) {
-    v(i) = joints[static_cast<std::size_t>(i)].lower_rad;
-  }
+  for (int i = 0; i < kArmJoints; ++i)
+    v(i) = joints[static_cast<std::size_t>(i)].*field;
   return v;
+}
+
+}  // namespace
+
+Vector6d ArmModel::lowerLimits() const {
+  return perJoint(joints, &JointModel::lower_rad);
 }
 
 Vector6d ArmModel::upperLimits() const {
-  Vector6d v;
-  for (int i = 0; i < kArmJoints; ++i) {
-    v(i) = joints[static_cast<std::size_t>(i)].upper_rad;
-  }
-  return v;
+  return perJoint(joints, &JointModel::upper_rad);
 }
 
 Vector6d ArmModel::maxSpeeds() const {
-  Vector6d v;
-  for (int i = 0; i < kArmJoints; ++i) {
-    v(i) = joints[static_cast<std::size_t>(i)].max_speed_rad_s;
-  }
-  return v;
+  return perJoint(joints, &JointModel::max_speed_rad_s);
 }
 
 Vector6d ArmModel::maxAccels() const {
-  Vector6d v;
-  for (int i = 0; i < kArmJoints; ++i) {
-    v(i) = joints[static_cast<std::size_t>(i)].max_accel_rad_s2;
-  }
-  return v;
+  return perJoint(joints, &JointModel::max_accel_rad_s2);
 }
 
 ArmModel loadArmModel(const std::filesystem::path& path) {

@@ -365,15 +365,22 @@ void VisionPerception::excludeSkinArm(const CameraFrame& frame,
   addToExclusion(skin_pixels_, frame, p_world_target);
 }
 
-void VisionPerception::carriedObject(const CameraFrame& frame) {
-  const std::optional<Eigen::Vector3d>& expected = expected_;
+const vision::WristDetection& VisionPerception::detectWristArm(const CameraFrame& frame,
+                                                              bool& arm) {
   const vision::WristDetection& w = wrist_.detect(frame);
   wrist_last_ = &w;
   // A candidate far from where the target is expected is something else (the torso taken for
   // an arm, the resting arm): neither the target nor to be excluded from the body check.
-  const bool w_arm = (w.packet.status == VisionStatus::HandOnly ||
-                      w.packet.status == VisionStatus::ObjectSegmented) &&
-                     admissible(w.packet.p_camera_target, expected, "wrist model", refused_);
+  arm = (w.packet.status == VisionStatus::HandOnly ||
+         w.packet.status == VisionStatus::ObjectSegmented) &&
+        admissible(w.packet.p_camera_target, expected_, "wrist model", refused_);
+  return w;
+}
+
+void VisionPerception::carriedObject(const CameraFrame& frame) {
+  const std::optional<Eigen::Vector3d>& expected = expected_;
+  bool w_arm = false;
+  const vision::WristDetection& w = detectWristArm(frame, w_arm);
   const bool w_ok = w_arm && w.packet.status == VisionStatus::ObjectSegmented;
   const vision::CarriedObjectDetection* s = nullptr;
   if ((settings_.skin_cross_check || !w_ok) &&
@@ -506,11 +513,8 @@ void VisionPerception::loadFreeHand(const CameraFrame& frame) {
   // Both run: skin gives the open palm (002), the wrist model the hand where colour fails and
   // the forearm, which the body check must not take for the body.
   const std::optional<Eigen::Vector3d>& expected = expected_;
-  const vision::WristDetection& w = wrist_.detect(frame);
-  wrist_last_ = &w;
-  const bool w_arm = (w.packet.status == VisionStatus::HandOnly ||
-                      w.packet.status == VisionStatus::ObjectSegmented) &&
-                     admissible(w.packet.p_camera_target, expected, "wrist model", refused_);
+  bool w_arm = false;
+  const vision::WristDetection& w = detectWristArm(frame, w_arm);
   if (w_arm)
     excludeWristArm(w, frame);
   const vision::HandDetection* h = nullptr;

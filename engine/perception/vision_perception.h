@@ -153,6 +153,9 @@ class VisionPerception : public Perception {
  private:
   // Both look for their target about expected_.
   void carriedObject(const CameraFrame& frame);
+  /// The wrist model on `frame`; `arm`: it found an arm (with or without an object) where the
+  /// target may be (admissible).
+  const vision::WristDetection& detectWristArm(const CameraFrame& frame, bool& arm);
   /// The grasp centre in colour when the depth sensor is too near to see it (see settings).
   void colourSighting(const Request& request, const CameraFrame& frame);
   void loadFreeHand(const CameraFrame& frame);
