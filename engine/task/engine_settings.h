@@ -167,6 +167,37 @@ struct SafeEndSettings {
   double min_weight_n = 0.5;
 };
 
+/// The moves relative to where the tool is or what it holds (ours unless said): how far each
+/// backs away, lifts and clears. The workcell's own poses are in resources/workcell.json.
+struct WaypointSettings {
+  /// Backing away from a hand (to-human's back-off, the safe end's back-away): along the tool
+  /// axis, and up a little, away from a hand below.
+  double back_away_m = 0.15;
+  double back_away_up_m = 0.05;
+  /// From-human's lift: up from the grasp, with the object, before carrying it.
+  double lift_with_object_m = 0.10;
+  /// From-human's carry ends with the object's bottom this far over the place's surface.
+  double over_place_m = 0.05;
+  /// From-human's clear, after the release on the place: back along the tool axis and up.
+  double clear_back_m = 0.10;
+  double clear_up_m = 0.08;
+  /// To-human's lift off the table starts this far back from the grip (the fingertips clear).
+  double lift_off_table_back_m = 0.05;
+  /// To-human's to-object ends this far in front of the grip: the fingertips 5.5 cm in front of
+  /// the near face.
+  double in_front_of_object_m = 0.10;
+  /// To-human, over-palm: the tracked palm point lies this far under the palm's surface
+  /// (ours, for the skin palm point), and the object's bottom goes this far over the surface.
+  double palm_point_below_surface_m = 0.015;
+  double over_palm_clearance_m = 0.03;
+  /// To-human: the palm is watched and tracked from this far beside it along the image's x.
+  /// Ours, measured: the held object fills the lower middle of the eye-in-hand view (the juice
+  /// box: rows 245–480 and columns 180–460 of 640 × 480, natural-receiver's frames), so a palm
+  /// below the camera hides behind it; 17 cm aside, level with the palm, puts it at column
+  /// ~100 and row ~345, clear of the object.
+  double beside_palm_m = 0.17;
+};
+
 struct EngineSettings {
   EngineSettings() {
     // Our home pose has the camera ~0.50 m from a standing giver's torso (the human stands
@@ -214,6 +245,7 @@ struct EngineSettings {
   MoveSettings move;
   ReleaseSettings release;
   TablePickSettings table_pick;
+  WaypointSettings waypoints;
   SafeEndSettings safe_end;
 
   /// Tries again (back to tracking) this often per episode before giving up.

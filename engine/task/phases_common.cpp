@@ -188,32 +188,9 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   out.near_human = true;
   // Candidates far from the frozen grasp point are not the target (perception gates on it).
   out.perception.p_world_expected = ctx.board.p_world_grasp;
-  if (backing_off_) {
-    // Away from the hand along the tool axis, the fingers open: nothing closes on the hand.
-    out.motion = PhaseCommand::Motion::Pose;
-    out.T_world_goal = T_world_back_;
-    out.max_speed_m_s = ctx.settings.approach_speed_m_s;
-    out.retreat = true;
-    // Back at the tracking distance (or out of time for it): track the target again.
-    const ApproachPhaseSettings& s = ctx.settings.approach_phase;
-    if (positionError(in.arm->T_world_tcp, T_world_back_) < s.waypoint_m ||
-        in.in_phase_s > timeout_s(ctx.settings.timeouts) - s.back_off_before_timeout_s)
-      return PhaseResult::retry(track_phase_, "the hand blocked the grasp: again, higher");
-    return PhaseResult::running();
-  }
-  // While the camera still sees the target (beyond its minimum range) a slow drift is followed;
-  // not onto a palm, which the held object hides once the tool is level with or above it.
-  // Nearer, the colour image still gives lines of sight: the grasp point follows them across
-  // (control::LineOfSightFilter), correcting the arm model's drift since the last depth reading.
-  if (target.seen && !to_palm_) {
-    ctx.board.p_world_grasp = target.p_world_mean;
-    line_of_sight_.reset(ctx.board.p_world_grasp);
-    last_bearing_s_ = target.stamp_s;
-  } else if (!to_palm_ && target.bearing.stamp_s > last_bearing_s_) {
-    last_bearing_s_ = target.bearing.stamp_s;
-    if (line_of_sight_.add(target.bearing.p_world_camera, target.bearing.direction_world))
-      ctx.board.p_world_grasp = line_of_sight_.estimate();
-  }
+  if (backing_off_)
+    return backOff(ctx, in, out);
+  followGraspPoint(ctx, target);
   // Blind below the Kinect's range, the body tracker still sees the hand: if it moved, the
   // grasp point is stale — track it again instead of closing on air.
   if (p_world_skeleton_start_) {
@@ -233,6 +210,43 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
               ctx.settings.approach_phase.waypoint_m;
     return PhaseResult::running();
   }
+  return closeIn(ctx, in, goal, out);
+}
+
+PhaseResult ApproachPhase::backOff(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  // Away from the hand along the tool axis, the fingers open: nothing closes on the hand.
+  out.motion = PhaseCommand::Motion::Pose;
+  out.T_world_goal = T_world_back_;
+  out.max_speed_m_s = ctx.settings.approach_speed_m_s;
+  out.retreat = true;
+  // Back at the tracking distance (or out of time for it): track the target again.
+  const ApproachPhaseSettings& s = ctx.settings.approach_phase;
+  if (positionError(in.arm->T_world_tcp, T_world_back_) < s.waypoint_m ||
+      in.in_phase_s > timeout_s(ctx.settings.timeouts) - s.back_off_before_timeout_s)
+    return PhaseResult::retry(track_phase_, "the hand blocked the grasp: again, higher");
+  return PhaseResult::running();
+}
+
+void ApproachPhase::followGraspPoint(PhaseContext& ctx, const TargetView& target) {
+  // While the camera still sees the target (beyond its minimum range) a slow drift is followed;
+  // not onto a palm, which the held object hides once the tool is level with or above it.
+  // Nearer, the colour image still gives lines of sight: the grasp point follows them across
+  // (control::LineOfSightFilter), correcting the arm model's drift since the last depth reading.
+  if (to_palm_)
+    return;
+  if (target.seen) {
+    ctx.board.p_world_grasp = target.p_world_mean;
+    line_of_sight_.reset(ctx.board.p_world_grasp);
+    last_bearing_s_ = target.stamp_s;
+  } else if (target.bearing.stamp_s > last_bearing_s_) {
+    last_bearing_s_ = target.bearing.stamp_s;
+    if (line_of_sight_.add(target.bearing.p_world_camera, target.bearing.direction_world))
+      ctx.board.p_world_grasp = line_of_sight_.estimate();
+  }
+}
+
+PhaseResult ApproachPhase::closeIn(PhaseContext& ctx, const PhaseInputs& in,
+                                   const Eigen::Isometry3d& goal, PhaseCommand& out) {
   const double distance = positionError(in.arm->T_world_tcp, goal);
   out.motion = PhaseCommand::Motion::Pose;
   out.T_world_goal = goal;
@@ -252,14 +266,7 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
   // grasp higher rather than close on the hand (EngineSettings::blocked_short_of_goal_m).
   if (reason == control::CloseReason::Force && distance > ctx.settings.blocked_short_of_goal_m &&
       ctx.board.grasp_raise_m < ctx.settings.max_grasp_raise_m) {
-    ctx.board.grasp_raise_m =
-        std::min(ctx.settings.max_grasp_raise_m,
-                 ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
-    backing_off_ = true;
-    const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
-    T_world_back_ = makePose(R, in.arm->T_world_tcp.translation() -
-                                    R.col(2) * std::max(0.0, ctx.settings.tracking_standoff_m -
-                                                                 (distance - ctx.gripper.grasp_depth_m)));
+    startBackOff(ctx, in, distance);
     return PhaseResult::running();
   }
   if (reason != control::CloseReason::None || distance < ctx.settings.arrive_tolerance_m) {
@@ -267,6 +274,17 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
     return PhaseResult::success();
   }
   return PhaseResult::running();
+}
+
+void ApproachPhase::startBackOff(PhaseContext& ctx, const PhaseInputs& in, double distance_m) {
+  ctx.board.grasp_raise_m = std::min(ctx.settings.max_grasp_raise_m,
+                                     ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
+  backing_off_ = true;
+  // Back along the tool axis to where the camera sees the target again (the tracking distance).
+  const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
+  const double back_m =
+      std::max(0.0, ctx.settings.tracking_standoff_m - (distance_m - ctx.gripper.grasp_depth_m));
+  T_world_back_ = makePose(R, in.arm->T_world_tcp.translation() - R.col(2) * back_m);
 }
 
 // --- ClosePhase -----------------------------------------------------------------------------
@@ -317,6 +335,10 @@ PhaseResult ReleasePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Ph
   // The object rests on a surface or a palm and the fingers let go of it: contact is expected.
   out.expect_contact = true;
   out.near_human = near_human_;
+  return openUntilClear(ctx, in, out);
+}
+
+PhaseResult openUntilClear(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
   out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
   const ReleaseSettings& s = ctx.settings.release;
   if (in.in_phase_s > s.min_s &&

@@ -104,6 +104,15 @@ class ApproachPhase : public Phase {
   std::optional<PhaseRef> retryTarget() const override { return track_phase_; }
 
  private:
+  /// Blocked short of the goal: back to the tracking distance, then track again.
+  PhaseResult backOff(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out);
+  /// The grasp point follows the newest sighting, or the colour image's lines of sight.
+  void followGraspPoint(PhaseContext& ctx, const TargetView& target);
+  /// In toward `goal` until the close triggers (003 §IV-C) or the arrive tolerance.
+  PhaseResult closeIn(PhaseContext& ctx, const PhaseInputs& in, const Eigen::Isometry3d& goal,
+                      PhaseCommand& out);
+  void startBackOff(PhaseContext& ctx, const PhaseInputs& in, double distance_m);
+
   const char* name_;
   perception::Goal goal_;
   GoalOffset offset_;
@@ -194,6 +203,9 @@ class ReleasePhase : public Phase {
   const char* announcement_;
   bool near_human_;
 };
+
+/// Opens the gripper; done once the fingers are clear of the object (then nothing is held).
+PhaseResult openUntilClear(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out);
 
 /// tcp speed by the engine's model: |J q̇| (linear part).
 double tcpSpeed(const PhaseInputs& in);

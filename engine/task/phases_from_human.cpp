@@ -13,8 +13,8 @@
 namespace handover::task {
 namespace {
 
-/// The pads' centre goes the gripper's grasp depth past the near face, along the tool axis — and higher
-/// once the giver's hand blocked a grasp (Blackboard::grasp_raise_m).
+/// The pads' centre goes the gripper's grasp depth past the near face, along the tool axis — and
+/// higher once the giver's hand blocked a grasp (Blackboard::grasp_raise_m).
 Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
   return ctx.board.T_world_home.linear().col(2) * ctx.gripper.grasp_depth_m +
          Eigen::Vector3d::UnitZ() * ctx.board.grasp_raise_m;
@@ -94,12 +94,12 @@ Eigen::Isometry3d abovePlace(const PhaseContext& ctx, const PhaseInputs&, double
 Eigen::Isometry3d liftBack(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Vector3d p = in.arm->T_world_tcp.translation();
   p.x() = std::min(p.x(), ctx.board.T_world_home.translation().x());
-  p.z() += 0.10;
+  p.z() += ctx.settings.waypoints.lift_with_object_m;
   return makePose(ctx.board.T_world_home.linear(), p);
 }
 
 Eigen::Isometry3d overPlace(const PhaseContext& ctx, const PhaseInputs& in) {
-  return abovePlace(ctx, in, 0.05);
+  return abovePlace(ctx, in, ctx.settings.waypoints.over_place_m);
 }
 
 /// 000 Fig. 3: "put the object on the target place": down until the surface takes the load.
@@ -131,9 +131,8 @@ class PutDownPhase : public Phase {
 
 Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = in.arm->T_world_tcp;
-  T.translation() -= T.linear().col(2) * 0.10;
-  T.translation().z() += 0.08;
-  (void)ctx;
+  T.translation() -= T.linear().col(2) * ctx.settings.waypoints.clear_back_m;
+  T.translation().z() += ctx.settings.waypoints.clear_up_m;
   return T;
 }
 
@@ -146,11 +145,9 @@ PhaseList fromHumanPhases() {
                         MovePhase::kNearHuman);
   const PhaseRef find = phases.add<FindTargetPhase>("find-object", announce::kHoldObjectOut,
                                                     perception::Goal::CarriedObject, &watchPose);
-  const PhaseRef track =
-      phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
-                             perception::Goal::CarriedObject, &gripOffset, find);
-  phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false,
-                            track);
+  const PhaseRef track = phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
+                                                perception::Goal::CarriedObject, &gripOffset, find);
+  phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false, track);
   phases.add<ClosePhase>(true, perception::Goal::CarriedObject, track);
   phases.add<WaitReleasePhase>();
   phases.add<MovePhase>("lift", nullptr, &liftBack, &EngineSettings::leave_speed_m_s,

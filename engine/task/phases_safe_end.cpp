@@ -38,16 +38,7 @@ class LetGoIfSharedPhase : public Phase {
       ctx.board.human_holds_too = false;
       return PhaseResult::success();
     }
-    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
-    // As ReleasePhase: the fingers clear of the object.
-    const ReleaseSettings& release = ctx.settings.release;
-    if (in.in_phase_s > release.min_s &&
-        in.state->gripper_width_m > release.open_fraction * ctx.settings.open_width_m) {
-      ctx.board.holding = false;
-      ctx.board.human_holds_too = false;
-      return PhaseResult::success();
-    }
-    return PhaseResult::running();
+    return openUntilClear(ctx, in, out);
   }
 };
 
@@ -56,12 +47,12 @@ class LetGoIfSharedPhase : public Phase {
 Eigen::Isometry3d backAway(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = in.arm->T_world_tcp;
   const Eigen::Vector3d home = ctx.board.T_world_home.translation();
-  Eigen::Vector3d p = T.translation() - T.linear().col(2) * 0.15;
+  Eigen::Vector3d p = T.translation() - T.linear().col(2) * ctx.settings.waypoints.back_away_m;
   const Eigen::Vector3d forward = ctx.board.T_world_home.linear().col(2);
   const double behind_home = (home - p).dot(forward);
   if (behind_home > 0)
     p += forward * behind_home;
-  p.z() += 0.05;
+  p.z() += ctx.settings.waypoints.back_away_up_m;
   T.translation() = p;
   return T;
 }

@@ -152,20 +152,25 @@ class ToObjectPhase : public Phase {
   const char* name() const override { return "to-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
-    lift_m_ = ctx.settings.touch_object_top
-                  ? std::max(0.0, in.arm->T_world_tcp.translation().z() -
-                                      pickPose(ctx, kStandoffM, 0.0).translation().z())
-                  : 0.0;  // straight from the table view
+    lift_m_ =
+        ctx.settings.touch_object_top
+            ? std::max(0.0, in.arm->T_world_tcp.translation().z() -
+                                pickPose(ctx, ctx.settings.waypoints.in_front_of_object_m, 0.0)
+                                    .translation()
+                                    .z())
+            : 0.0;  // straight from the table view
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     // Back at height first, a waypoint only: near it the body is behind the near face, and
     // down may begin.
     const TablePickSettings& pick = ctx.settings.table_pick;
     if (lift_m_ > 0.0 &&
-        reached(in.arm->T_world_tcp, pickPose(ctx, kStandoffM, lift_m_), pick.back_waypoint_m))
+        reached(in.arm->T_world_tcp,
+                pickPose(ctx, ctx.settings.waypoints.in_front_of_object_m, lift_m_),
+                pick.back_waypoint_m))
       lift_m_ = 0.0;
-    poseNearTableObject(ctx, pickPose(ctx, kStandoffM, lift_m_), ctx.settings.transport_speed_m_s,
-                        out);
+    poseNearTableObject(ctx, pickPose(ctx, ctx.settings.waypoints.in_front_of_object_m, lift_m_),
+                        ctx.settings.transport_speed_m_s, out);
     if (lift_m_ > 0.0)
       return PhaseResult::running();
     return reached(in.arm->T_world_tcp, out.T_world_goal, pick.in_front_m) ? PhaseResult::success()
@@ -173,7 +178,6 @@ class ToObjectPhase : public Phase {
   }
 
  private:
-  static constexpr double kStandoffM = 0.10;  // the fingertips 5.5 cm in front of the near face
   double lift_m_ = 0.0;
 };
 
@@ -211,25 +215,24 @@ class SurfaceGraspApproachPhase : public Phase {
 
 /// Straight up from the table, clear of the other objects (the tallest stands 0.27 m).
 Eigen::Isometry3d liftObject(const PhaseContext& ctx, const PhaseInputs&) {
-  return pickPose(ctx, 0.05, ctx.workcell.lift_from_table_m);
+  return pickPose(ctx, ctx.settings.waypoints.lift_off_table_back_m,
+                  ctx.workcell.lift_from_table_m);
 }
 
 /// The palm goes under the object's centre, its surface 1 cm below the object's bottom.
 Eigen::Vector3d overPalm(const PhaseContext& ctx, const PhaseInputs&) {
   const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
   const HeldObjectOffsets held = heldObjectOffsets(ctx.gripper, ctx.task.object.size_m);
-  // The tracked hand point is the palm's middle, ~1.5 cm under its surface.
-  return -R.col(2) * held.ahead_m + Eigen::Vector3d(0, 0, held.below_m + 0.015 + 0.03);
+  const WaypointSettings& w = ctx.settings.waypoints;
+  return -R.col(2) * held.ahead_m +
+         Eigen::Vector3d(0, 0,
+                         held.below_m + w.palm_point_below_surface_m + w.over_palm_clearance_m);
 }
 
-/// The held object fills the lower middle of the eye-in-hand view (the juice box: rows 245–480
-/// and columns 180–460 of 640 × 480, measured on natural-receiver's frames): a palm held out
-/// below the camera, where the approach from above needs it, hides behind it. So the palm is
-/// watched and tracked from beside it: the tcp 17 cm aside along the image's x, level with the
-/// palm, puts it at column ~100 and row ~345, clear of the object. The approach then rises to
-/// the over-palm height there, at the tracking distance, and goes in level (ApproachPhase), so
-/// the object never passes under or through the fingers.
-constexpr double kBesidePalmM = 0.17;
+// The held object hides a palm below the camera, so the palm is watched and tracked from beside
+// it (WaypointSettings::beside_palm_m). The approach then rises to the over-palm height there,
+// at the tracking distance, and goes in level (ApproachPhase), so the object never passes under
+// or through the fingers.
 
 /// The camera's x (image right) in the world, level, at the tool's home orientation.
 Eigen::Vector3d imageRightInWorld(const PhaseContext& ctx) {
@@ -242,13 +245,13 @@ Eigen::Vector3d imageRightInWorld(const PhaseContext& ctx) {
 }
 
 Eigen::Vector3d trackBesidePalm(const PhaseContext& ctx, const PhaseInputs&) {
-  return kBesidePalmM * imageRightInWorld(ctx);
+  return ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
 }
 
 /// The watch pose as low as a palm is held out (0.8 m) and as far aside.
 Eigen::Isometry3d watchHandFromBeside(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = watchPose(ctx, in);
-  T.translation() += kBesidePalmM * imageRightInWorld(ctx);
+  T.translation() += ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
   T.translation().z() = ctx.workcell.receiver_watch_z_m;
   return T;
 }
@@ -334,10 +337,10 @@ class WaitTakePhase : public Phase {
   bool release_on_tap_ = false;
 };
 
-Eigen::Isometry3d backOff(const PhaseContext&, const PhaseInputs& in) {
+Eigen::Isometry3d backOff(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = in.arm->T_world_tcp;
-  T.translation() -= T.linear().col(2) * 0.15;
-  T.translation().z() += 0.05;
+  T.translation() -= T.linear().col(2) * ctx.settings.waypoints.back_away_m;
+  T.translation().z() += ctx.settings.waypoints.back_away_up_m;
   return T;
 }
 
@@ -360,10 +363,9 @@ PhaseList toHumanPhases() {
   // High and from behind: straight from the table to the watch pose folds the elbow into J3's
   // limit and sweeps the object past the waiting hand.
   phases.add<MovePhase>("to-human", nullptr, &highWaypoint, &EngineSettings::transport_speed_m_s);
-  const PhaseRef find_hand =
-      phases.add<FindTargetPhase>("find-hand", announce::kHoldHandOut,
-                                  perception::Goal::LoadFreeHand, &watchHandFromBeside,
-                                  &trackBesidePalm);
+  const PhaseRef find_hand = phases.add<FindTargetPhase>("find-hand", announce::kHoldHandOut,
+                                                         perception::Goal::LoadFreeHand,
+                                                         &watchHandFromBeside, &trackBesidePalm);
   const PhaseRef track_hand =
       phases.add<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
                              perception::Goal::LoadFreeHand, &trackBesidePalm, find_hand);
