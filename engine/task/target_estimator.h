@@ -26,7 +26,8 @@ namespace handover::task {
 class SightingMean {
  public:
   static constexpr int kMeanOf = 10;
-  void clear() { count_ = 0; }
+  /// Forgets every sighting: the next mean is of sightings after this only.
+  void clear() { count_ = next_ = 0; }
   /// Adds a sighting and returns the mean of the last kMeanOf.
   Eigen::Vector3d add(const Eigen::Vector3d& p_world);
 

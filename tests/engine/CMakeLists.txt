@@ -15,3 +15,5 @@ target_compile_definitions(test_engine_episodes_vision PRIVATE
   HANDOVER_EPISODES_VISION="natural-giver,natural-receiver,leaning-in,dark-giver,gloved-giver")
 handover_add_test(test_phase_runner SOURCES test_phase_runner.cpp
   LIBS handover_episode LABELS quick)
+handover_add_test(test_target_estimator SOURCES test_target_estimator.cpp
+  LIBS handover_task LABELS quick)
