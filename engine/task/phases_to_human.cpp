@@ -248,11 +248,14 @@ Eigen::Vector3d trackBesidePalm(const PhaseContext& ctx, const PhaseInputs&) {
   return ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
 }
 
-/// The watch pose as low as a palm is held out (0.8 m) and as far aside.
+/// The watch pose as far aside as the palm is tracked from, and level with the hand held out.
 Eigen::Isometry3d watchHandFromBeside(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = watchPose(ctx, in);
   T.translation() += ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
-  T.translation().z() = ctx.workcell.receiver_watch_z_m;
+  // Level with the hand the body tracker sees held out, before vision has it; the workcell's
+  // height where it sees none.
+  const auto& hand = in.target->p_world_skeleton_hand;
+  T.translation().z() = hand ? hand->z() : ctx.workcell.receiver_watch_z_m;
   return T;
 }
 

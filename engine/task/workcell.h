@@ -27,6 +27,7 @@ struct WorkcellGeometry {
   double table_view_above_table_m = 0.0;
   Eigen::Vector2d table_view_look_at_xy_m = Eigen::Vector2d::Zero();
   Eigen::Vector3d watch_tcp_m = Eigen::Vector3d::Zero();
+  /// Where find-hand looks for a receiver's hand when the body tracker sees none held out.
   double receiver_watch_z_m = 0.0;
   Eigen::Vector3d handover_waypoint_m = Eigen::Vector3d::Zero();
   double home_raise_m = 0.0;
