@@ -13,6 +13,7 @@
 #include "engine/control/arm_model.h"
 #include "engine/vision/wrist/wrist_model_detector.h"
 #include "gui/session/engine_session.h"
+#include "session_worker.h"
 
 using namespace handover;
 using namespace handover::console;
@@ -167,27 +168,15 @@ class ScriptedSource : public runner::EpisodeSource {
 };
 
 /// The session on its own thread, as in the window, on scripted sources.
-struct Worker {
-  SessionStore store;
-  QThread thread;
-  EngineSession* session = nullptr;
-  std::shared_ptr<Script> script = std::make_shared<Script>();
-  Worker() {
-    session = new EngineSession(
-        store, [s = script](const SessionConfig&) { return std::make_unique<ScriptedSource>(s); });
-    session->moveToThread(&thread);
-    QObject::connect(&thread, &QThread::finished, session, &QObject::deleteLater);
-    thread.start();
-  }
-  ~Worker() {
-    QMetaObject::invokeMethod(session, &EngineSession::shutdown, Qt::BlockingQueuedConnection);
-    thread.quit();
-    thread.wait();
-  }
-  void start(const SessionConfig& c) {
-    QMetaObject::invokeMethod(
-        session, [s = session, c] { s->start(c); }, Qt::QueuedConnection);
-  }
+struct Worker : test::SessionWorker {
+  std::shared_ptr<Script> script;
+  Worker() : Worker(std::make_shared<Script>()) {}
+
+ private:
+  explicit Worker(std::shared_ptr<Script> s)
+      : test::SessionWorker(
+            [s](const SessionConfig&) { return std::make_unique<ScriptedSource>(s); }),
+        script(std::move(s)) {}
 };
 
 SessionConfig fast() {

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "gui/session/engine_session.h"
+#include "session_worker.h"
 
 using namespace handover;
 using namespace handover::console;
@@ -24,37 +25,7 @@ SessionConfig truthConfig(double speed) {
   return c;
 }
 
-/// The worker on its own thread, as in the window.
-struct Worker {
-  SessionStore store;
-  QThread thread;
-  EngineSession* session = nullptr;
-  Worker() {
-    session = new EngineSession(store);
-    session->moveToThread(&thread);
-    QObject::connect(&thread, &QThread::finished, session, &QObject::deleteLater);
-    thread.start();
-  }
-  ~Worker() {
-    QMetaObject::invokeMethod(session, &EngineSession::shutdown, Qt::BlockingQueuedConnection);
-    thread.quit();
-    thread.wait();
-  }
-  void start(const SessionConfig& c) {
-    QMetaObject::invokeMethod(
-        session, [s = session, c] { s->start(c); }, Qt::QueuedConnection);
-  }
-  bool waitState(SessionState want, int timeout_ms) {
-    QElapsedTimer t;
-    t.start();
-    while (store.state() != want) {
-      if (t.elapsed() > timeout_ms)
-        return false;
-      QTest::qWait(5);
-    }
-    return true;
-  }
-};
+using Worker = test::SessionWorker;
 
 }  // namespace
 

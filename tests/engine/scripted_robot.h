@@ -6,8 +6,13 @@
 #include <optional>
 #include <string>
 
+#include "engine/control/arm_model.h"
+#include "engine/control/gripper_model.h"
 #include "engine/perception/perception.h"
 #include "engine/robot/robot_link.h"
+#include "engine/task/engine.h"
+#include "engine/task/workcell.h"
+#include "sim/physics/arm_params.h"
 
 namespace handover::test {
 
@@ -50,6 +55,32 @@ class SeesNothing final : public perception::Perception {
 
  private:
   perception::Percept out_;
+};
+
+/// The engine on a scripted robot that stands at home, open, the gripper's weight on the
+/// sensor: the shipped arm, gripper and workcell models.
+struct EngineOnScriptedRobot {
+  explicit EngineOnScriptedRobot(const task::EngineSettings& s = {})
+      : settings(s),
+        engine(link, perception, control::loadArmModel(control::defaultArmModelPath()),
+               control::loadGripperModel(control::defaultGripperModelPath()),
+               task::loadWorkcell().geometry, settings) {
+    link.state_.q = sim::ArmParams{}.home_q;  // the simulated arm's true home
+    link.state_.gripper_width_m = settings.open_width_m;
+    link.state_.wrench_sensor = w_rest;
+  }
+  /// From-human at t = 0 (its first phase raises the tool: a motion near the human).
+  void startFromHuman() {
+    task::TaskSpec spec;
+    spec.kind = task::TaskKind::FromHuman;
+    engine.start(spec, 0.0);
+  }
+
+  const Wrench w_rest = (Wrench() << 0.0, 0.0, -9.0, 0.0, 0.0, 0.0).finished();
+  ScriptedLink link;
+  SeesNothing perception;
+  task::EngineSettings settings;
+  task::Engine engine;
 };
 
 }  // namespace handover::test

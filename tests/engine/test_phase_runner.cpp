@@ -204,23 +204,13 @@ class TestPhaseRunner : public QObject {
   void aCancelGivesTheStopPhaseItsOwnTime() {
     // A still robot (the scripted link never moves) cancelled 1 s into raise: the stop phase
     // holds until the arm has been at rest 0.3 s of its own, not of raise's.
-    test::ScriptedLink link;
-    test::SeesNothing perception;
-    task::EngineSettings settings;
-    task::Engine engine(link, perception,
-                        control::loadArmModel(HANDOVER_RESOURCE_DIR "/robot/arm_model.json"),
-                        control::loadGripperModel(control::defaultGripperModelPath()),
-                        task::loadWorkcell().geometry, settings);
-    link.state_.q = sim::ArmParams{}.home_q;
-    link.state_.gripper_width_m = settings.open_width_m;
-    link.state_.wrench_sensor = (Wrench() << 0.0, 0.0, -9.0, 0.0, 0.0, 0.0).finished();
-    task::TaskSpec spec;
-    spec.kind = task::TaskKind::FromHuman;
-    engine.start(spec, 0.0);
-    const double dt = settings.control_period_s;
+    test::EngineOnScriptedRobot robot;
+    task::Engine& engine = robot.engine;
+    robot.startFromHuman();
+    const double dt = robot.settings.control_period_s;
     const auto& durations = engine.outcome().phase_durations_s;
     for (double t = dt; t < 3.0; t += dt) {
-      link.state_.stamp_s = t;
+      robot.link.state_.stamp_s = t;
       if (std::abs(t - 1.0) < 0.5 * dt)
         engine.cancel();
       engine.update(t);

@@ -18,7 +18,6 @@ using namespace handover;
 namespace {
 
 using test::ScriptedLink;
-using test::SeesNothing;
 
 struct Run {
   Eigen::Vector3d v_world_tcp = Eigen::Vector3d::Zero();  ///< Commanded, by the engine's model.
@@ -30,21 +29,14 @@ struct Run {
 /// Starts from-human at home (its first phase raises the tool 0.3 m: a motion near the human,
 /// nothing held), runs `before_s`, then pushes on the tool with `f_world` for `push_s`.
 Run run(bool zero_force_loop, const Eigen::Vector3d& f_world, double push_s) {
-  ScriptedLink link;
-  SeesNothing perception;
-  task::EngineSettings settings;
-  settings.zero_force_loop = zero_force_loop;
-  task::Engine engine(link, perception,
-                      control::loadArmModel(HANDOVER_RESOURCE_DIR "/robot/arm_model.json"),
-                      control::loadGripperModel(control::defaultGripperModelPath()),
-                      task::loadWorkcell().geometry, settings);
-  link.state_.q = sim::ArmParams{}.home_q;
-  link.state_.gripper_width_m = settings.open_width_m;
-  const Wrench w_rest = (Wrench() << 0.0, 0.0, -9.0, 0.0, 0.0, 0.0).finished();
-  link.state_.wrench_sensor = w_rest;
-  task::TaskSpec spec;
-  spec.kind = task::TaskKind::FromHuman;
-  engine.start(spec, 0.0);
+  task::EngineSettings options;
+  options.zero_force_loop = zero_force_loop;
+  test::EngineOnScriptedRobot robot(options);
+  ScriptedLink& link = robot.link;
+  task::Engine& engine = robot.engine;
+  const task::EngineSettings& settings = robot.settings;
+  const Wrench w_rest = robot.w_rest;
+  robot.startFromHuman();
   const double dt = settings.control_period_s;
   double t = 0.0;
   Run r;
