@@ -200,10 +200,11 @@ struct WaypointSettings {
 
 struct EngineSettings {
   EngineSettings() {
-    // Our home pose has the camera ~0.50 m from a standing giver's torso (the human stands
-    // 1.1 m from the base) and the table view sees the receiver's arm at ~0.44 m: SF_body's
-    // camera limit sits at the lowest the Kinect can observe (0.40 m + 2 cm); the workspace
-    // keep-out (0.70 m from the base axis) is what catches a body leaning in.
+    // SF_body's camera limit sits at the lowest the Kinect can observe (0.40 m + 2 cm), not at
+    // a distance chosen for one person: measured with the catalogue's person 1.1 m from the
+    // base, home has the camera ~0.50 m from a giver's torso and the table view sees the
+    // receiver's arm at ~0.44 m. The workspace keep-out (0.70 m from the base axis) is what
+    // catches a body leaning in, wherever the person stands.
     safety.body_limit_from_camera_m = safety::kMinBodyLimitM;
     // 003 §IV-C's "stationary at the target": at the target within the 004 §VI-A 5 mm, not
     // merely slow near it (the separation monitor slows the final approach near the body).
