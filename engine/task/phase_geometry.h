@@ -37,6 +37,13 @@ inline Eigen::Matrix3d turnedTool(const Eigen::Matrix3d& R_world_home, double ya
          R_world_home;
 }
 
+/// The tool moved back along its own axis by `back_m` and up by `up_m`, orientation kept.
+inline Eigen::Isometry3d backAndUp(Eigen::Isometry3d T_world_tcp, double back_m, double up_m) {
+  T_world_tcp.translation() -= T_world_tcp.linear().col(2) * back_m;
+  T_world_tcp.translation().z() += up_m;
+  return T_world_tcp;
+}
+
 inline double positionError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.translation() - b.translation()).norm();
 }

@@ -130,10 +130,8 @@ class PutDownPhase : public Phase {
 };
 
 Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {
-  Eigen::Isometry3d T = in.arm->T_world_tcp;
-  T.translation() -= T.linear().col(2) * ctx.settings.waypoints.clear_back_m;
-  T.translation().z() += ctx.settings.waypoints.clear_up_m;
-  return T;
+  const WaypointSettings& w = ctx.settings.waypoints;
+  return backAndUp(in.arm->T_world_tcp, w.clear_back_m, w.clear_up_m);
 }
 
 }  // namespace

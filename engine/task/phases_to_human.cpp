@@ -341,10 +341,8 @@ class WaitTakePhase : public Phase {
 };
 
 Eigen::Isometry3d backOff(const PhaseContext& ctx, const PhaseInputs& in) {
-  Eigen::Isometry3d T = in.arm->T_world_tcp;
-  T.translation() -= T.linear().col(2) * ctx.settings.waypoints.back_away_m;
-  T.translation().z() += ctx.settings.waypoints.back_away_up_m;
-  return T;
+  const WaypointSettings& w = ctx.settings.waypoints;
+  return backAndUp(in.arm->T_world_tcp, w.back_away_m, w.back_away_up_m);
 }
 
 }  // namespace
