@@ -229,7 +229,7 @@ struct EngineSettings {
   control::WristForceSettings wrist_force;
   control::AdmittanceSettings admittance;
   /// 004 §VI-B: an unexpected contact (above ZeroForcePrioritySettings' 5 N) suspends the
-  /// phase's motion and the tool yields along the force with `admittance` (Engine::command).
+  /// phase's motion and the tool yields along the force with `admittance` (CommandPipeline).
   bool zero_force_loop = true;
   control::ZeroForcePrioritySettings zero_force;
   control::CloseTriggerSettings close;

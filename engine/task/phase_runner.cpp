@@ -73,18 +73,22 @@ std::optional<PhaseRunner::Ending> PhaseRunner::conclude(PhaseResult result, Pha
     return std::nullopt;
   const double now_s = in.now_s;
   if (result.status == PhaseResult::Status::Retry && !in_safe_end_) {
-    if (retries_ < ctx.settings.max_retries) {
+    // A retry goes back, never forward or nowhere: PhaseList::check proves the flows' own
+    // targets, and this keeps a phase's mistake from leaving the flow.
+    const bool back = result.retry_to && result.retry_to->index <= index_;
+    if (back && retries_ < ctx.settings.max_retries) {
       ++retries_;
-      const PhaseRef back = *result.retry_to;
+      const std::size_t to = result.retry_to->index;
       leave(ctx, now_s, record);
       record.post(EngineEvent::Kind::Status, now_s, phaseName(),
-                  std::string("retry from ") + phases_[back.index].name() + ": " + result.detail);
+                  std::string("retry from ") + phases_[to].name() + ": " + result.detail);
       record.announce(now_s, phaseName(), announce::kTryAgain);
-      enter(back.index, ctx, in, record);
+      enter(to, ctx, in, record);
       return std::nullopt;
     }
-    result =
-        PhaseResult::failed(phases_[index_].timeoutFailure(), result.detail + " (no retries left)");
+    result = PhaseResult::failed(
+        phases_[index_].timeoutFailure(),
+        result.detail + (back ? " (no retries left)" : " (retry to a phase that is not earlier)"));
   }
   if (result.status == PhaseResult::Status::Failure && !in_safe_end_) {
     // Trips and the operator's cancel said theirs already; a phase's failure says it here.

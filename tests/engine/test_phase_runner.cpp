@@ -138,6 +138,22 @@ class TestPhaseRunner : public QObject {
     QVERIFY_THROWS_EXCEPTION(std::logic_error, flow.check());
   }
 
+  void aRetryForwardEndsSafelyInsteadOfLeavingTheFlow() {
+    // A phase that asks to go forward (a mistake check() cannot see: the target is not its
+    // declared one) fails into the safe end rather than jumping.
+    g_trace.clear();
+    Fixture f;
+    task::PhaseList flow;
+    flow.add<ScriptedPhase>("a", task::PhaseResult::retry(task::PhaseRef{1}, "scripted"));
+    flow.add<ScriptedPhase>("b", task::PhaseResult::success());
+    task::PhaseRunner runner;
+    runner.start(std::move(flow), f.ctx, f.inputs(0.0, runner), f.record);
+    QVERIFY(!f.runToEnd(runner, 10));
+    QVERIFY(runner.pendingFailure());
+    QVERIFY(runner.pendingFailure()->second.find("not earlier") != std::string::npos);
+    QCOMPARE(std::count(g_trace.begin(), g_trace.end(), std::string("+b")), 0);
+  }
+
   void everyPhaseEnteredIsHaltedOnce_data() {
     QTest::addColumn<QString>("how");
     QTest::newRow("success") << "success";
