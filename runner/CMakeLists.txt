@@ -4,6 +4,7 @@
 add_library(handover_episode STATIC
   csv_recorder.cpp csv_recorder.h
   episode.cpp episode.h
+  vision_settings.cpp vision_settings.h
   episode_source.h
   sim_episode_source.cpp sim_episode_source.h
   scenario_catalogue.cpp scenario_catalogue.h

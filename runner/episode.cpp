@@ -13,6 +13,7 @@
 #include "engine/perception/vision_perception.h"
 #include "engine/task/phase_geometry.h"
 #include "engine/task/workcell.h"
+#include "runner/vision_settings.h"
 #include "sim/link/sim_robot_link.h"
 #include "sim/link/truth_perception.h"
 #include "sim/scenario/scenario.h"
@@ -68,26 +69,12 @@ std::string whereIs(const sim::SimWorld& world) {
   return "elsewhere";
 }
 
-/// Vision's view of the workcell and the gripper, from the engine's own files: what stands still
-/// is not a body (SF_body), and Eq. 4 measures against this gripper.
-perception::VisionPerceptionSettings visionSettings(const task::Workcell& cell,
-                                                    const control::GripperModel& gripper) {
-  perception::VisionPerceptionSettings s;
-  s.body.table_top_z_m = cell.geometry.table_top_z_m;
-  s.body.workcell_boxes = cell.geometry.static_boxes_m;
-  s.grip_below_top_m = gripper.grip_below_top_m;
-  for (vision::GripperGeometry* g : {&s.wrist.gripper, &s.skin.gripper}) {
-    g->grip_width_m = gripper.grip_width_m;
-    g->grip_height_m = gripper.grip_height_m;
-  }
-  return s;
-}
-
 }  // namespace
 
 Eigen::Vector3d trueGraspTarget(const sim::SimWorld& world, const task::Engine& engine) {
   const Eigen::Vector3d approach = world.arm().T_world_tcp().linear().col(2);
-  return sim::trueGraspCentre(world.taskObject(), approach) + approach * engine.gripper().grasp_depth_m +
+  return sim::trueGraspCentre(world.taskObject(), approach) +
+         approach * engine.gripper().grasp_depth_m +
          Eigen::Vector3d::UnitZ() * engine.telemetry().grasp_raise_m;
 }
 
@@ -145,8 +132,8 @@ EpisodeRun::EpisodeRun(const EpisodeOptions& o) : parts_(std::make_unique<Parts>
   p.link = std::make_unique<sim::SimRobotLink>(*p.world, link_options);
 
   if (o.perception == PerceptionMode::Vision) {
-    auto vision = std::make_unique<perception::VisionPerception>(
-        vision::defaultObjectDbDir(), visionSettings(p.cell, gripper));
+    auto vision = std::make_unique<perception::VisionPerception>(vision::defaultObjectDbDir(),
+                                                                 visionSettings(p.cell, gripper));
     p.vision = vision.get();
     p.perception = std::move(vision);
   } else {

@@ -17,6 +17,7 @@
 // The k-th nearest remaining point is reported, so that a single noise reading is not the body.
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <span>
@@ -32,9 +33,10 @@ struct BodyProximityParams {
   /// Kinect v1's range: nothing nearer, little worth trusting farther.
   double min_range_m = 0.4;
   double max_range_m = 3.5;
-  /// The workcell's table top. A default for standalone use; in an episode the runner sets it,
-  /// and workcell_boxes, from resources/workcell.json (task::WorkcellGeometry).
-  double table_top_z_m = 0.50;
+  /// The workcell's table top: points below it (plus the margin) are the static cell (table,
+  /// floor, conveyor). From resources/workcell.json (runner::visionSettings); without a
+  /// workcell, none (−∞: every point may be the body).
+  double table_top_z_m = -std::numeric_limits<double>::infinity();
   /// Above the table top: its depth noise (σ = 1.425e-3·z², 6 mm at 2 m) and the place markers.
   double above_table_margin_m = 0.03;
   /// The handover zone's radius about the target: the held object (≤ 15 cm tall) and the hand
@@ -42,11 +44,9 @@ struct BodyProximityParams {
   /// torso stands about 27 cm behind a held-out object (measured in natural-giver).
   double zone_radius_m = 0.15;
   /// More of the static workcell, world frame: what stands on the table (objects up to 27 cm
-  /// tall, the cereal box) is not the body. Default (standalone use): the shipped workcell's
-  /// side table footprint up to 0.35 m above its top. A person leaning over the table there is
-  /// not seen by this check.
-  std::vector<Eigen::AlignedBox3d> workcell_boxes{
-      Eigen::AlignedBox3d(Eigen::Vector3d(0.0, 0.38, 0.45), Eigen::Vector3d(0.90, 0.98, 0.85))};
+  /// tall, the cereal box) is not the body (workcell.json's static_boxes, through
+  /// runner::visionSettings). A person leaning over the table there is not seen by this check.
+  std::vector<Eigen::AlignedBox3d> workcell_boxes;
   /// The k-th nearest point is the answer (k = 3: one or two noise readings are ignored).
   int kth_nearest = 3;
   /// A point counts only where its surface spans at least this across its image row and its

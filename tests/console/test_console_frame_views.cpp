@@ -13,6 +13,7 @@
 #include "engine/vision/vision_status.h"
 #include "gui/session/frame_views.h"
 #include "gui/widgets/camera_pane.h"
+#include "runner/vision_settings.h"
 #include "tests/vision/common/vision_scene.h"
 
 using namespace handover;
@@ -76,7 +77,9 @@ bool tinted(QRgb a, QRgb b, QRgb tint) {
 }
 
 perception::VisionPerception& sharedVision() {
-  static perception::VisionPerception vision;  // loads the object database once
+  // Loads the object database once; the shipped workcell and gripper.
+  static perception::VisionPerception vision(vision::defaultObjectDbDir(),
+                                             runner::shippedVisionSettings());
   return vision;
 }
 

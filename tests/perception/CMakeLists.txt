@@ -1,6 +1,6 @@
 # VisionPerception (engine/perception) against the simulator's ground truth, per goal.
 add_library(perception_fixture STATIC perception_fixture.cpp perception_fixture.h)
-target_link_libraries(perception_fixture PUBLIC handover_perception vision_scene)
+target_link_libraries(perception_fixture PUBLIC handover_perception handover_episode vision_scene)
 handover_add_test(test_perception_vision SOURCES test_perception_vision.cpp
   LIBS perception_fixture LABELS quick)
 # Exploration aid, not a test: one view through VisionPerception, with overlays.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/perception/vision_perception.h"
+#include "runner/vision_settings.h"
 #include "tests/perception/perception_fixture.h"
 
 using namespace handover;
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d target = goal == 2 ? scene.palmCentre() : scene.taskObjectCentre();
   const Eigen::Isometry3d T = test::VisionScene::cameraFacing(target, d, {dy, dz});
   scene.view(T, view);
-  perception::VisionPerception p;
+  perception::VisionPerception p(vision::defaultObjectDbDir(), runner::shippedVisionSettings());
   perception::Request r;
   r.goal = static_cast<perception::Goal>(goal);
   const perception::Percept& out = p.perceive(r, view.frame);

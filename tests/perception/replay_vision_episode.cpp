@@ -18,6 +18,7 @@
 #include "engine/perception/vision_perception.h"
 #include "engine/task/engine.h"
 #include "engine/task/workcell.h"
+#include "runner/vision_settings.h"
 #include "sim/link/sim_robot_link.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/sim_world.h"
@@ -50,7 +51,9 @@ const char* goalName(perception::Goal g) {
 class ComparingPerception : public perception::Perception {
  public:
   ComparingPerception(sim::SimWorld& world, std::filesystem::path out)
-      : world_(world), out_(std::move(out)) {}
+      : world_(world),
+        out_(std::move(out)),
+        inner_(vision::defaultObjectDbDir(), runner::shippedVisionSettings()) {}
 
   const perception::Percept& perceive(const perception::Request& r,
                                       const CameraFrame& frame) override {
@@ -208,8 +211,8 @@ int main(int argc, char** argv) {
   ComparingPerception perception(world, out);
   task::EngineSettings settings;
   task::Engine engine(link, perception, control::loadArmModel(control::defaultArmModelPath()),
-                      control::loadGripperModel(control::defaultGripperModelPath()),
-                      cell.geometry, settings);
+                      control::loadGripperModel(control::defaultGripperModelPath()), cell.geometry,
+                      settings);
   const int steps =
       std::max(1, static_cast<int>(std::lround(settings.control_period_s / world.dt_s())));
   const double end_s = argc > 3 ? std::stod(argv[3]) : scenario.duration_s;

@@ -14,6 +14,7 @@
 
 #include "engine/perception/vision_perception.h"
 #include "engine/vision/vision_status.h"
+#include "runner/vision_settings.h"
 #include "tests/perception/perception_fixture.h"
 
 using namespace handover;
@@ -58,7 +59,7 @@ void TestPerceptionCauses::receiverArmBesideTheTableIsNotTheBody() {
       recordedPose({0.476, 0.010, 0.906}, {-0.49893, 0.51274, -0.50057, 0.48744}),
       recordedPose({0.471, 0.024, 0.909}, {-0.49800, 0.52604, -0.49538, 0.47946}),
       recordedPose({0.465, 0.037, 0.912}, {-0.49694, 0.54025, -0.48959, 0.47062})};
-  VisionPerception p;
+  VisionPerception p(vision::defaultObjectDbDir(), runner::shippedVisionSettings());
   int arm_in_view = 0;
   for (const Eigen::Isometry3d& T : poses) {
     test::SceneView view;
@@ -107,7 +108,7 @@ void TestPerceptionCauses::torsoNearTheTableViewIsTheBody() {
   f.depth_m(cv::Range(60, 420), cv::Range(320 - half, 320 + half)).setTo(0.45f);
   f.T_world_camera =
       test::VisionScene::cameraFacing(Eigen::Vector3d(1.0, 0.0, 1.2), 1.0);  // level, z 1.2
-  VisionPerception p;
+  VisionPerception p(vision::defaultObjectDbDir(), runner::shippedVisionSettings());
   Request r;
   r.goal = Goal::SurfaceObject;
   r.object_id = 1;
@@ -128,7 +129,7 @@ struct FingersViews {
 
 FingersViews fingersOnViews(test::VisionScene& scene) {
   FingersViews out;
-  VisionPerception p;
+  VisionPerception p(vision::defaultObjectDbDir(), runner::shippedVisionSettings());
   for (const double d : {0.45, 0.50, 0.55}) {
     for (const double dz : {0.0, 0.04}) {
       test::SceneView view;

@@ -15,6 +15,7 @@
 
 #include "engine/perception/vision_perception.h"
 #include "engine/vision/vision_status.h"
+#include "runner/vision_settings.h"
 #include "tests/perception/perception_fixture.h"
 
 using namespace handover;
@@ -66,7 +67,8 @@ class TestPerceptionExpected : public QObject {
 };
 
 void TestPerceptionExpected::initTestCase() {
-  perception_ = std::make_unique<VisionPerception>();
+  perception_ = std::make_unique<VisionPerception>(vision::defaultObjectDbDir(),
+                                                   runner::shippedVisionSettings());
   test::VisionSceneOptions o;
   o.scenario = "natural-giver";
   scene_ = std::make_unique<test::VisionScene>(o);
@@ -209,7 +211,7 @@ void TestPerceptionExpected::thinPartsAreNotTheBodyWhenAsked() {
   f.depth_m(cv::Range(40, 440), columns(0.08, 0.6)).setTo(0.6f);
   // The camera looks level (world z up): the table filter keeps everything above 0.53 m.
   const Eigen::Isometry3d T = levelCameraAt(Eigen::Vector3d(0.0, 0.0, 1.2));
-  BodyProximityFinder finder;
+  BodyProximityFinder finder(runner::shippedVisionSettings().body);
   const cv::Mat1f depth = f.depth_m;
   const BodyProximity& with_bar = finder.find(depth, K, T, std::span<const Eigen::Vector3d>());
   QVERIFY(with_bar.found);

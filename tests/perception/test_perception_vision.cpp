@@ -12,6 +12,7 @@
 
 #include "engine/perception/vision_perception.h"
 #include "engine/vision/vision_status.h"
+#include "runner/vision_settings.h"
 #include "tests/perception/perception_fixture.h"
 #include "tests/vision/surface/surface_views.h"
 
@@ -34,7 +35,8 @@ std::string statusOf(const Percept& p) {
 }
 
 VisionPerception& sharedPerception() {
-  static VisionPerception p;  // loads the object database once for the whole suite
+  // Loads the object database once for the whole suite; the shipped workcell and gripper.
+  static VisionPerception p(vision::defaultObjectDbDir(), runner::shippedVisionSettings());
   return p;
 }
 

@@ -1,0 +1,23 @@
+#include "runner/vision_settings.h"
+
+namespace handover::runner {
+
+perception::VisionPerceptionSettings visionSettings(const task::Workcell& cell,
+                                                    const control::GripperModel& gripper) {
+  perception::VisionPerceptionSettings s;
+  s.body.table_top_z_m = cell.geometry.table_top_z_m;
+  s.body.workcell_boxes = cell.geometry.static_boxes_m;
+  s.grip_below_top_m = gripper.grip_below_top_m;
+  for (vision::GripperGeometry* g : {&s.wrist.gripper, &s.skin.gripper}) {
+    g->grip_width_m = gripper.grip_width_m;
+    g->grip_height_m = gripper.grip_height_m;
+  }
+  return s;
+}
+
+perception::VisionPerceptionSettings shippedVisionSettings() {
+  return visionSettings(task::loadWorkcell(),
+                        control::loadGripperModel(control::defaultGripperModelPath()));
+}
+
+}  // namespace handover::runner
