@@ -6,6 +6,7 @@
 
 #include "engine/control/arm_model.h"
 #include "engine/control/gripper_model.h"
+#include "engine/control/guarded_descent.h"
 
 namespace handover::task {
 
@@ -48,13 +49,9 @@ inline double positionError(const Eigen::Isometry3d& a, const Eigen::Isometry3d&
   return (a.translation() - b.translation()).norm();
 }
 
-inline double angleError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle();
-}
-
 inline bool reached(const Eigen::Isometry3d& T, const Eigen::Isometry3d& goal, double tol_m,
                     double tol_rad = 0.05) {
-  return positionError(T, goal) < tol_m && angleError(T, goal) < tol_rad;
+  return control::withinTolerance(T, goal, tol_m, tol_rad);
 }
 
 /// The target's position in the current camera frame, through the engine's model.

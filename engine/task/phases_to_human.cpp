@@ -164,13 +164,13 @@ class ToObjectPhase : public Phase {
     // Back at height first, a waypoint only: near it the body is behind the near face, and
     // down may begin.
     const TablePickSettings& pick = ctx.settings.table_pick;
-    if (lift_m_ > 0.0 &&
-        reached(in.arm->T_world_tcp,
-                pickPose(ctx, ctx.settings.waypoints.in_front_of_object_m, lift_m_),
-                pick.back_waypoint_m))
+    const double in_front_m = ctx.settings.waypoints.in_front_of_object_m;
+    Eigen::Isometry3d goal = pickPose(ctx, in_front_m, lift_m_);
+    if (lift_m_ > 0.0 && reached(in.arm->T_world_tcp, goal, pick.back_waypoint_m)) {
       lift_m_ = 0.0;
-    poseNearTableObject(ctx, pickPose(ctx, ctx.settings.waypoints.in_front_of_object_m, lift_m_),
-                        ctx.settings.transport_speed_m_s, out);
+      goal = pickPose(ctx, in_front_m, 0.0);
+    }
+    poseNearTableObject(ctx, goal, ctx.settings.transport_speed_m_s, out);
     if (lift_m_ > 0.0)
       return PhaseResult::running();
     return reached(in.arm->T_world_tcp, out.T_world_goal, pick.in_front_m) ? PhaseResult::success()
