@@ -1,8 +1,6 @@
 #include "engine/task/workcell.h"
 
-#include <QFile>
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
 #include <algorithm>
 #include <cctype>
@@ -47,14 +45,8 @@ const T* findByIdOrName(const std::vector<T>& items, std::string_view id_or_name
 }
 
 QJsonArray readArray(const std::filesystem::path& file, const char* key) {
-  QFile f(QString::fromStdString(file.string()));
-  if (!f.open(QIODevice::ReadOnly))
-    fail(file, QStringLiteral("file"), QStringLiteral("cannot be read"));
-  QJsonParseError error;
-  const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &error);
-  if (doc.isNull())
-    fail(file, QStringLiteral("offset %1").arg(error.offset), error.errorString());
-  const QJsonValue v = doc.object().value(QLatin1String(key));
+  const QJsonObject doc = control::readJsonObject(file, "object database");
+  const QJsonValue v = doc.value(QLatin1String(key));
   if (!v.isArray())
     fail(file, QLatin1String(key), QStringLiteral("missing or not an array"));
   return v.toArray();
