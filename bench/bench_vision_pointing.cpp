@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   test::VisionScene scene(options);
   const Eigen::Vector3d target = scene.taskObjectCentre();
   const sim::HumanParams& human = scene.world().scenario().human;
-  Eigen::Vector3d along = target - human.T_world_human * sim::human::shoulder(human.active_arm);
+  Eigen::Vector3d along =
+      target -
+      human.T_world_human * sim::human::shoulder(human.active_arm, human.shoulder_height_m);
   along.z() = 0.0;
   along.normalize();
   const Eigen::Vector3d look = target - 0.12 * along + Eigen::Vector3d(0, 0, 0.04);

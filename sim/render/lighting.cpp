@@ -59,4 +59,11 @@ Lighting lightingFor(LightingPreset preset) {
   return light;
 }
 
+Lighting scaled(Lighting light, float level) {
+  light.ambient_rgb *= level;
+  light.key_rgb *= level;
+  light.background_rgb *= level;
+  return light;
+}
+
 }  // namespace handover::sim

@@ -28,4 +28,8 @@ struct Lighting {
 
 Lighting lightingFor(LightingPreset preset);
 
+/// `light` with every source (and the background) `level` times as bright: the intensities
+/// between and beyond the presets (a dim lamp, a sunny window). Colour balance is kept.
+Lighting scaled(Lighting light, float level);
+
 }  // namespace handover::sim

@@ -18,6 +18,8 @@ target_sources(handover_sim PRIVATE
   object_catalog.h
   pointing_layer.cpp
   pointing_layer.h
+  population.cpp
+  population.h
   posture_layers.cpp
   posture_layers.h
   scenario.cpp

@@ -18,15 +18,16 @@ const Range kCoordinate = Range::between(-2.0, 3.0);
 const Range kOffset = Range::between(-1.0, 1.0);
 
 /// Throws unless `palm` is within reach; the message gives the distance so the author can fix it.
-void requireReachable(const Node& n, std::string_view key, const Eigen::Vector3d& palm, Arm arm) {
-  const double d = human::distanceFromShoulder(palm, arm);
+void requireReachable(const Node& n, std::string_view key, const Eigen::Vector3d& palm,
+                      const Reacher& who) {
+  const double d = human::distanceFromShoulder(palm, who.arm, who.shoulder_height_m);
   if (d <= human::kMaxReach_m && d >= human::kMinReach_m)
     return;
   char text[200];
   std::snprintf(text, sizeof text,
                 "palm target (%.3f, %.3f, %.3f) is %.3f m from the %s shoulder; reachable is "
                 "%.2f … %.2f m",
-                palm.x(), palm.y(), palm.z(), d, arm == Arm::Right ? "right" : "left",
+                palm.x(), palm.y(), palm.z(), d, who.arm == Arm::Right ? "right" : "left",
                 human::kMinReach_m, human::kMaxReach_m);
   n.fail(key, text);
 }
@@ -39,10 +40,10 @@ double startTime(Node& n, std::string_view key, double fallback, double duration
   return t;
 }
 
-HoldOutParams parseHoldOut(Node& n, Arm arm) {
+HoldOutParams parseHoldOut(Node& n, const Reacher& who) {
   HoldOutParams p;
-  p.palm_human = n.vector3("palm_m", kCoordinate, human::mirrored(p.palm_human, arm));
-  requireReachable(n, "palm_m", p.palm_human, arm);
+  p.palm_human = n.vector3("palm_m", kCoordinate, human::mirrored(p.palm_human, who.arm));
+  requireReachable(n, "palm_m", p.palm_human, who);
   p.speed_mps = n.number("speed_mps", Range::between(0.05, 1.5), p.speed_mps);
   p.tremor_m = n.number("tremor_m", Range::between(0.0, 0.005), p.tremor_m);
   n.finish();
@@ -64,24 +65,25 @@ WanderParams parseWander(Node& n, double duration_s) {
   return p;
 }
 
-JumpParams parseJump(Node& n, Arm arm, const HoldOutParams& hold, double duration_s) {
+JumpParams parseJump(Node& n, const Reacher& who, const HoldOutParams& hold, double duration_s) {
   JumpParams p;
   p.at_s = startTime(n, "at_s", p.at_s, duration_s);
-  p.displacement_m = n.vector3("displacement_m", kOffset, human::mirrored(p.displacement_m, arm));
-  requireReachable(n, "displacement_m", hold.palm_human + p.displacement_m, arm);
+  p.displacement_m =
+      n.vector3("displacement_m", kOffset, human::mirrored(p.displacement_m, who.arm));
+  requireReachable(n, "displacement_m", hold.palm_human + p.displacement_m, who);
   p.speed_mps = n.number("speed_mps", Range::between(0.1, 3.0), p.speed_mps);
   n.finish();
   return p;
 }
 
-DistractedParams parseDistracted(Node& n, Arm arm, double duration_s) {
+DistractedParams parseDistracted(Node& n, const Reacher& who, double duration_s) {
   DistractedParams p;
   p.at_s = startTime(n, "at_s", p.at_s, duration_s);
   p.duration_s = n.number("duration_s", kPositive, p.duration_s);
   p.head_yaw_rad = n.number("head_yaw_rad", Range::between(-1.6, 1.6), p.head_yaw_rad);
   p.lowered_palm_human =
-      n.vector3("lowered_palm_m", kCoordinate, human::mirrored(p.lowered_palm_human, arm));
-  requireReachable(n, "lowered_palm_m", p.lowered_palm_human, arm);
+      n.vector3("lowered_palm_m", kCoordinate, human::mirrored(p.lowered_palm_human, who.arm));
+  requireReachable(n, "lowered_palm_m", p.lowered_palm_human, who);
   p.speed_mps = n.number("speed_mps", Range::between(0.05, 1.5), p.speed_mps);
   n.finish();
   return p;
@@ -106,7 +108,7 @@ LeanParams parseLean(Node& n, double duration_s) {
   return p;
 }
 
-DriveParams parseDrive(Node& n, Arm arm, const HoldOutParams& hold) {
+DriveParams parseDrive(Node& n, const Reacher& who, const HoldOutParams& hold) {
   DriveParams p;
   p.start_after_s = n.number("start_after_s", kNonNegative, p.start_after_s);
   if (n.has("path")) {
@@ -116,7 +118,7 @@ DriveParams parseDrive(Node& n, Arm arm, const HoldOutParams& hold) {
       DriveParams::Waypoint wp{};
       wp.t_s = w.number("t_s", Range::above(previous_t));
       wp.offset_m = w.vector3("offset_m", kOffset);
-      requireReachable(w, "offset_m", hold.palm_human + wp.offset_m, arm);
+      requireReachable(w, "offset_m", hold.palm_human + wp.offset_m, who);
       w.finish();
       previous_t = wp.t_s;
       p.path.push_back(wp);
@@ -125,7 +127,7 @@ DriveParams parseDrive(Node& n, Arm arm, const HoldOutParams& hold) {
       n.failExpected("path", "at least one waypoint");
   } else {
     for (auto& wp : p.path)
-      wp.offset_m = human::mirrored(wp.offset_m, arm);
+      wp.offset_m = human::mirrored(wp.offset_m, who.arm);
   }
   p.speed_mps = n.number("speed_mps", Range::between(0.05, 1.5), p.speed_mps);
   n.finish();
@@ -150,7 +152,7 @@ GiveParams parseGive(Node& n) {
   return p;
 }
 
-ReceiveParams parseReceive(Node& n, Arm arm, const HoldOutParams& hold) {
+ReceiveParams parseReceive(Node& n, const Reacher& who, const HoldOutParams& hold) {
   ReceiveParams p;
   p.closes = n.boolean("closes", p.closes);
   p.reaction_s = n.number("reaction_s", Range::between(0.0, 5.0), p.reaction_s);
@@ -161,7 +163,7 @@ ReceiveParams parseReceive(Node& n, Arm arm, const HoldOutParams& hold) {
     n.failExpected("pull_direction", "a non-zero direction");
   p.pull_direction = dir.normalized();
   p.take_back_m = n.number("take_back_m", Range::between(0.0, 0.4), p.take_back_m);
-  requireReachable(n, "take_back_m", hold.palm_human + p.take_back_m * p.pull_direction, arm);
+  requireReachable(n, "take_back_m", hold.palm_human + p.take_back_m * p.pull_direction, who);
   n.finish();
   return p;
 }
@@ -186,17 +188,17 @@ PointParams parsePoint(Node& n, double duration_s) {
 
 }  // namespace
 
-BehaviourParams parseBehaviour(Node& n, Task task, Arm arm, double duration_s) {
+BehaviourParams parseBehaviour(Node& n, Task task, const Reacher& who, double duration_s) {
   BehaviourParams b;
   if (auto h = n.optionalObject("hold_out")) {
-    b.hold_out = parseHoldOut(*h, arm);
+    b.hold_out = parseHoldOut(*h, who);
   } else {
-    b.hold_out.palm_human = human::mirrored(b.hold_out.palm_human, arm);
+    b.hold_out.palm_human = human::mirrored(b.hold_out.palm_human, who.arm);
   }
   if (auto g = n.optionalObject("give"))
     b.give = parseGive(*g);
   if (auto r = n.optionalObject("receive"))
-    b.receive = parseReceive(*r, arm, b.hold_out);
+    b.receive = parseReceive(*r, who, b.hold_out);
   if (task == Task::FromHuman && !b.give)
     n.fail("give", "missing (required for task from-human)");
   if (task == Task::FromHuman && b.receive)
@@ -208,9 +210,9 @@ BehaviourParams parseBehaviour(Node& n, Task task, Arm arm, double duration_s) {
   if (auto w = n.optionalObject("wander"))
     b.wander = parseWander(*w, duration_s);
   if (auto j = n.optionalObject("jump"))
-    b.jump = parseJump(*j, arm, b.hold_out, duration_s);
+    b.jump = parseJump(*j, who, b.hold_out, duration_s);
   if (auto d = n.optionalObject("distracted"))
-    b.distracted = parseDistracted(*d, arm, duration_s);
+    b.distracted = parseDistracted(*d, who, duration_s);
   if (auto h = n.optionalObject("hidden"))
     b.hidden = parseHidden(*h, duration_s);
   if (auto l = n.optionalObject("lean"))
@@ -218,7 +220,7 @@ BehaviourParams parseBehaviour(Node& n, Task task, Arm arm, double duration_s) {
   if (auto d = n.optionalObject("drive")) {
     if (task != Task::FromHuman)
       n.fail("drive", "only for task from-human (the giver drives)");
-    b.drive = parseDrive(*d, arm, b.hold_out);
+    b.drive = parseDrive(*d, who, b.hold_out);
   }
   if (auto p = n.optionalObject("point")) {
     if (task != Task::ToHuman)

@@ -11,6 +11,6 @@ namespace handover::sim {
 
 enum class Task;
 
-BehaviourParams parseBehaviour(json::Node& node, Task task, Arm arm, double duration_s);
+BehaviourParams parseBehaviour(json::Node& node, Task task, const Reacher& who, double duration_s);
 
 }  // namespace handover::sim

@@ -64,6 +64,7 @@ std::vector<std::unique_ptr<HumanLayer>> buildLayers(const Scenario& scenario, A
 
 HumanBehaviour::HumanBehaviour(const Scenario& scenario, std::uint64_t seed)
     : arm_(scenario.human.active_arm),
+      shoulder_height_m_(scenario.human.shoulder_height_m),
       hold_palm_(scenario.behaviour.hold_out.palm_human),
       grip_threshold_n_(scenario.behaviour.give ? scenario.behaviour.give->grip_threshold_n
                                                 : GiveParams{}.grip_threshold_n),
@@ -107,6 +108,7 @@ HumanIntent HumanBehaviour::update(double t_s, double dt_s, const HumanSenses& s
   step.dt_s = dt_s;
   step.senses = &senses;
   step.arm = arm_;
+  step.shoulder_height_m = shoulder_height_m_;
   step.hold_palm_human = hold_palm_;
   step.palm_now_human = palm_.position();
   step.robot_grip_felt_since_s = grip_felt_since_s_;
@@ -117,12 +119,13 @@ HumanIntent HumanBehaviour::update(double t_s, double dt_s, const HumanSenses& s
   HumanIntent intent = step.intent;
   const double lean = intent.torso_lean_m;
   bool goal_clamped = false;
-  const Eigen::Vector3d goal = human::clampToReach(step.palm_goal_human, arm_, lean, &goal_clamped);
+  const Eigen::Vector3d goal =
+      human::clampToReach(step.palm_goal_human, arm_, shoulder_height_m_, lean, &goal_clamped);
   palm_.step(goal, step.max_speed_mps, dt_s);
   // Tremor on top of the smooth motion; clamp again so even the tremor stays within reach.
   bool palm_clamped = false;
-  intent.palm_target_human =
-      human::clampToReach(palm_.position() + tremor_.at(t_s), arm_, lean, &palm_clamped);
+  intent.palm_target_human = human::clampToReach(palm_.position() + tremor_.at(t_s), arm_,
+                                                 shoulder_height_m_, lean, &palm_clamped);
   intent.reach_clamped = goal_clamped || palm_clamped;
   intent.head_yaw_rad = head_yaw_.step(step.head_yaw_goal_rad, dt_s);
   intent.closure = closure_.step(step.closure_goal, dt_s);

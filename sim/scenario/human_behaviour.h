@@ -34,6 +34,7 @@ class HumanBehaviour {
   void senseGrip(double t_s, const HumanSenses& senses);
 
   Arm arm_;
+  double shoulder_height_m_;
   Eigen::Vector3d hold_palm_;
   double grip_threshold_n_;
   std::vector<std::unique_ptr<HumanLayer>> layers_;

@@ -11,18 +11,19 @@ Eigen::Vector3d mirrored(const Eigen::Vector3d& right_arm_value, Arm arm) {
   return v;
 }
 
-Eigen::Vector3d shoulder(Arm arm, double torso_lean_m) {
+Eigen::Vector3d shoulder(Arm arm, double shoulder_height_m, double torso_lean_m) {
   const double y = arm == Arm::Right ? -kShoulderHalfWidth_m : kShoulderHalfWidth_m;
-  return {torso_lean_m, y, kShoulderHeight_m};
+  return {torso_lean_m, y, shoulder_height_m};
 }
 
-double distanceFromShoulder(const Eigen::Vector3d& palm_human, Arm arm, double torso_lean_m) {
-  return (palm_human - shoulder(arm, torso_lean_m)).norm();
+double distanceFromShoulder(const Eigen::Vector3d& palm_human, Arm arm, double shoulder_height_m,
+                            double torso_lean_m) {
+  return (palm_human - shoulder(arm, shoulder_height_m, torso_lean_m)).norm();
 }
 
-Eigen::Vector3d clampToReach(const Eigen::Vector3d& palm_human, Arm arm, double torso_lean_m,
-                             bool* clamped) {
-  const Eigen::Vector3d s = shoulder(arm, torso_lean_m);
+Eigen::Vector3d clampToReach(const Eigen::Vector3d& palm_human, Arm arm, double shoulder_height_m,
+                             double torso_lean_m, bool* clamped) {
+  const Eigen::Vector3d s = shoulder(arm, shoulder_height_m, torso_lean_m);
   Eigen::Vector3d d = palm_human - s;
   const double n = d.norm();
   bool moved = false;

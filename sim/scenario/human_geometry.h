@@ -15,8 +15,12 @@ enum class Arm { Right, Left };
 
 namespace human {
 
-inline constexpr double kFloorZ_m = -0.25;         ///< World z of the floor (robot on a pedestal).
-inline constexpr double kShoulderHeight_m = 1.42;  ///< Above the floor.
+inline constexpr double kFloorZ_m = -0.25;  ///< World z of the floor (robot on a pedestal).
+/// Shoulder height above the floor of the nominal person (a 1.75 m adult); a scenario's
+/// human.shoulder_height_m sets another (1.25 … 1.55 m spans short to tall adults).
+inline constexpr double kShoulderHeight_m = 1.42;
+inline constexpr double kMinShoulderHeight_m = 1.20;
+inline constexpr double kMaxShoulderHeight_m = 1.60;
 inline constexpr double kShoulderHalfWidth_m = 0.19;
 inline constexpr double kUpperArm_m = 0.30;
 inline constexpr double kForearm_m = 0.27;
@@ -32,15 +36,17 @@ inline constexpr double kFingerMotionTime_s = 0.4;
 /// Right-arm default values become left-arm ones by mirroring y.
 Eigen::Vector3d mirrored(const Eigen::Vector3d& right_arm_value, Arm arm);
 
-/// Shoulder of `arm`; a forward torso lean carries both shoulders forward by `torso_lean_m`.
-Eigen::Vector3d shoulder(Arm arm, double torso_lean_m = 0.0);
+/// Shoulder of `arm` of a person whose shoulders stand `shoulder_height_m` above the floor; a
+/// forward torso lean carries both shoulders forward by `torso_lean_m`.
+Eigen::Vector3d shoulder(Arm arm, double shoulder_height_m, double torso_lean_m = 0.0);
 
-double distanceFromShoulder(const Eigen::Vector3d& palm_human, Arm arm, double torso_lean_m = 0.0);
+double distanceFromShoulder(const Eigen::Vector3d& palm_human, Arm arm, double shoulder_height_m,
+                            double torso_lean_m = 0.0);
 
 /// The nearest reachable point to `palm_human` (inside [kMinReach_m, kMaxReach_m] of the
 /// shoulder); `clamped` tells whether it had to move.
-Eigen::Vector3d clampToReach(const Eigen::Vector3d& palm_human, Arm arm, double torso_lean_m,
-                             bool* clamped = nullptr);
+Eigen::Vector3d clampToReach(const Eigen::Vector3d& palm_human, Arm arm, double shoulder_height_m,
+                             double torso_lean_m, bool* clamped = nullptr);
 
 /// Palm up, fingers forward: the receiver's open hand (and the identity rotation).
 Eigen::Quaterniond palmUp();
@@ -48,4 +54,11 @@ Eigen::Quaterniond palmUp();
 Eigen::Quaterniond palmMedial(Arm arm);
 
 }  // namespace human
+
+/// Whose reach a palm target must respect: the arm that reaches and its shoulder's height.
+struct Reacher {
+  Arm arm = Arm::Right;
+  double shoulder_height_m = human::kShoulderHeight_m;
+};
+
 }  // namespace handover::sim

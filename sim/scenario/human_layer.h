@@ -16,6 +16,7 @@ struct HumanStep {
   double dt_s = 0.0;
   const HumanSenses* senses = nullptr;
   Arm arm = Arm::Right;
+  double shoulder_height_m = human::kShoulderHeight_m;
   Eigen::Vector3d hold_palm_human = Eigen::Vector3d::Zero();  ///< The hold-out point.
   Eigen::Vector3d palm_now_human = Eigen::Vector3d::Zero();   ///< Smoothed target so far.
   /// Since when the giver feels the robot's grip (with hysteresis); empty while not felt.

@@ -66,7 +66,8 @@ void PointLayer::update(HumanStep& step) {
   }
   // The line from the object back toward the person: horizontally toward the shoulder (the arm
   // points the way the body faces the object), rising by the slope.
-  Eigen::Vector3d back = human::shoulder(step.arm, step.intent.torso_lean_m) - *target;
+  Eigen::Vector3d back =
+      human::shoulder(step.arm, step.shoulder_height_m, step.intent.torso_lean_m) - *target;
   back.z() = 0.0;
   if (back.norm() < 1e-6)
     back = Eigen::Vector3d::UnitX();

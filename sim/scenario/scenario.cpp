@@ -44,6 +44,9 @@ HumanParams parseHuman(Node& n) {
   h.T_world_human = Eigen::Translation3d(xy.x(), xy.y(), human::kFloorZ_m) *
                     Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ());
   h.active_arm = n.choice<Arm>("arm", {{"right", Arm::Right}, {"left", Arm::Left}}, Arm::Right);
+  h.shoulder_height_m = n.number(
+      "shoulder_height_m", Range::between(human::kMinShoulderHeight_m, human::kMaxShoulderHeight_m),
+      human::kShoulderHeight_m);
   h.skin_rgb = n.colour("skin_rgb", h.skin_rgb);
   h.shirt_rgb = n.colour("shirt_rgb", h.shirt_rgb);
   if (n.has("glove_rgb")) {
@@ -97,7 +100,11 @@ std::string_view taskName(Task task) {
 
 Scenario loadScenario(std::string_view name_or_path) {
   const std::filesystem::path file = resolve(name_or_path);
-  Node root(json::readDocument(file), file.string(), "");
+  return scenarioFromJson(json::readDocument(file), file);
+}
+
+Scenario scenarioFromJson(const QJsonObject& document, const std::filesystem::path& file) {
+  Node root(document, file.string(), "");
   Scenario s;
   s.source_file = file.string();
   if (root.integer("format", 0, 1000) != kFormat) {
@@ -130,10 +137,13 @@ Scenario loadScenario(std::string_view name_or_path) {
   s.duration_s = root.number("duration_s", Range{0.0, 3600.0, true});
   s.lighting = root.choice<std::string>(
       "lighting", {{"normal", "normal"}, {"dark", "dark"}, {"warm", "warm"}, {"cold", "cold"}});
+  // Below 0.2 the normal preset is darker than "dark" means; above 2 white saturates.
+  s.light_level = root.number("light_level", Range::between(0.2, 2.0), s.light_level);
   Node human = root.object("human");
   s.human = parseHuman(human);
   Node behaviour = root.object("behaviour");
-  s.behaviour = parseBehaviour(behaviour, s.task, s.human.active_arm, s.duration_s);
+  s.behaviour = parseBehaviour(behaviour, s.task, {s.human.active_arm, s.human.shoulder_height_m},
+                               s.duration_s);
   if (auto o = root.optionalObject("obstacle")) {
     s.obstacle = parseObstacle(*o);
     requireHandOutsideObstacle(root, s);
@@ -156,6 +166,13 @@ Scenario loadScenario(std::string_view name_or_path) {
                                                     {"vision_lost", "vision_lost"},
                                                     {"link_lost", "link_lost"},
                                                     {"cancelled", "cancelled"}});
+  if (auto p = root.optionalObject("population")) {
+    // Where a drawn scenario came from: enough to draw it again and to report per factor.
+    p->unsignedInteger("seed", UINT64_MAX);
+    p->unsignedInteger("index", UINT64_MAX);
+    s.factors = p->stringMap("factors");
+    p->finish();
+  }
   root.finish();
   return s;
 }

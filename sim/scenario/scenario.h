@@ -4,7 +4,10 @@
 // The schema is documented by example in docs/scenarios.md.
 
 #include <Eigen/Geometry>
+#include <QJsonObject>
 #include <cstdint>
+#include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +30,7 @@ struct HumanParams {
   Eigen::Vector3f glove_rgb{0.2f, 0.2f, 0.25f};
   Eigen::Vector3f shirt_rgb{0.25f, 0.35f, 0.55f};
   Arm active_arm = Arm::Right;
+  double shoulder_height_m = human::kShoulderHeight_m;  ///< Short or tall: the whole body scales.
 };
 
 /// Something in the approach path no camera sees (a glass pane): only force finds it (SF_force).
@@ -46,7 +50,11 @@ struct Scenario {
   std::string place;  ///< from-human only: a place ID or name of scene_layout.h.
   std::uint64_t seed = 0;
   double duration_s = 0.0;
-  std::string lighting;  ///< "normal", "dark", "warm" or "cold" (the renderer's presets).
+  std::string lighting;      ///< "normal", "dark", "warm" or "cold" (the renderer's presets).
+  double light_level = 1.0;  ///< The preset's brightness times this (0.3 dim … 1.6 bright).
+  /// What a population generator drew, by factor (sim/scenario/population.h); empty for a
+  /// hand-written scenario. Carried into the outcome so benchmarks can report per factor.
+  std::map<std::string, std::string> factors;
   HumanParams human;
   BehaviourParams behaviour;
   std::optional<ObstacleParams> obstacle;
@@ -57,6 +65,10 @@ struct Scenario {
 /// A name ("sudden-jump") is looked up as resourceDir()/scenarios/<name>.json; anything with a
 /// '/' or ending in ".json" is read as a path. Throws ScenarioError naming file and field.
 Scenario loadScenario(std::string_view name_or_path);
+
+/// The same checks on a document already read; `file` names it in errors (its stem must be the
+/// scenario's name). The population generator validates its draws with this.
+Scenario scenarioFromJson(const QJsonObject& document, const std::filesystem::path& file);
 
 /// Stems of all resources/scenarios/*.json, sorted.
 std::vector<std::string> scenarioNames();

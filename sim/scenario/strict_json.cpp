@@ -277,6 +277,22 @@ std::optional<Node> Node::optionalObject(std::string_view key) {
   return object(key);
 }
 
+std::map<std::string, std::string> Node::stringMap(std::string_view key) {
+  const QJsonValue v = require(key, "an object of strings");
+  if (!v.isObject())
+    failExpected(key, "an object of strings");
+  std::map<std::string, std::string> out;
+  const QJsonObject o = v.toObject();
+  for (auto it = o.begin(); it != o.end(); ++it) {
+    if (!it.value().isString() || it.value().toString().isEmpty()) {
+      throw ScenarioError(file_, fieldPath(key) + "." + it.key().toStdString(),
+                          "expected a non-empty string");
+    }
+    out.emplace(it.key().toStdString(), it.value().toString().toStdString());
+  }
+  return out;
+}
+
 std::vector<Node> Node::objects(std::string_view key) {
   const QJsonValue v = require(key, "an array of objects");
   if (!v.isArray())

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -75,6 +76,8 @@ class Node {
 
   Node object(std::string_view key);
   std::optional<Node> optionalObject(std::string_view key);
+  /// An object whose every value is a non-empty string (free keys: labels, not settings).
+  std::map<std::string, std::string> stringMap(std::string_view key);
   /// An array whose elements are all objects; element paths read "key[3]".
   std::vector<Node> objects(std::string_view key);
 

@@ -3,6 +3,7 @@
 // what the cameras see.
 //
 //   handover-sim --scenario NAME|FILE [--seed N] [--seconds S] [--dump DIR] [--dump-hz F]
+//   handover-sim --population N --seed S --write DIR   (draws N scenarios, writes them as files)
 //
 // Exit 0 on a completed run, 2 on bad input (the message names what was wrong).
 #include <QCommandLineParser>
@@ -13,6 +14,7 @@
 #include <optional>
 
 #include "sim/render/render_error.h"
+#include "sim/scenario/population.h"
 #include "sim/scenario/scenario.h"
 #include "sim/tools/frame_dump.h"
 #include "sim/world/ground_truth.h"
@@ -54,10 +56,39 @@ int main(int argc, char** argv) {
       {"dump", "Folder for frames (PNG) and ground truth (JSON).", "dir"},
       {"dump-hz", "Frames dumped per simulated second (default 5; the camera runs at 30).", "F"},
       {"list", "List the scenario names and exit."},
+      {"population", "Draw N scenarios of population --seed (default 1) and write them to --write.",
+       "N"},
+      {"write", "Folder the drawn scenario files go to (with --population).", "dir"},
   });
   args.process(app);
   if (!args.positionalArguments().isEmpty())
     badInput("unexpected argument '" + args.positionalArguments().first() + "'");
+
+  if (args.isSet("population") || args.isSet("write")) {
+    if (!args.isSet("population") || !args.isSet("write"))
+      badInput("--population N and --write DIR go together");
+    bool ok = false;
+    const qulonglong n = args.value("population").toULongLong(&ok);
+    if (!ok || n == 0 || n > 1000000)
+      badInput("--population: expected a count 1 … 1000000, got '" + args.value("population") +
+               "'");
+    qulonglong seed = 1;
+    if (args.isSet("seed")) {
+      seed = args.value("seed").toULongLong(&ok);
+      if (!ok)
+        badInput("--seed: expected a non-negative integer, got '" + args.value("seed") + "'");
+    }
+    try {
+      const auto paths =
+          writePopulation(drawPopulation(n, seed), args.value("write").toStdString());
+      std::printf("handover-sim: wrote %zu scenarios of population %llu to %s\n", paths.size(),
+                  seed, args.value("write").toUtf8().constData());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "handover-sim: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
 
   if (args.isSet("list")) {
     for (const std::string& name : scenarioNames())

@@ -27,6 +27,7 @@ constexpr double kHipHeight = 0.87;
 constexpr double kTorsoHalfHeight = 0.29;
 constexpr double kHeadRadius = 0.105;
 constexpr double kHeadHeight = 1.63;
+constexpr double kNeckHeight = 1.50;
 
 Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -88,17 +89,24 @@ Eigen::Isometry3d poseOf(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) 
 
 HumanBody::HumanBody(btDynamicsWorld& world, ContactRecorder& contacts, const HumanParams& params,
                      const HumanBodyParams& body)
-    : world_(world), contacts_(contacts), params_(params), body_(body), arm_(params.active_arm) {
+    : world_(world),
+      contacts_(contacts),
+      params_(params),
+      body_(body),
+      arm_(params.active_arm),
+      stature_(params.shoulder_height_m / human::kShoulderHeight_m) {
   const Eigen::Isometry3d& T = params_.T_world_human;
   auto part = [&](MeshShape shape, const Eigen::Vector3d& scale, const Eigen::Vector3d& p_human) {
     return std::make_unique<RigidBody>(world_, partSpec(shape, scale, body_),
                                        T * translation(p_human));
   };
-  legs_ = part(MeshShape::Box, {0.10, 0.17, kHipHeight / 2}, {0, 0, kHipHeight / 2});
-  torso_ =
-      part(MeshShape::Box, {0.11, 0.20, kTorsoHalfHeight}, {0, 0, kHipHeight + kTorsoHalfHeight});
-  neck_ = part(MeshShape::Cylinder, {0.05, 0.05, 0.05}, {0, 0, 1.50});
-  head_ = part(MeshShape::Sphere, {kHeadRadius, kHeadRadius, kHeadRadius}, {0, 0, kHeadHeight});
+  const double hip = kHipHeight * stature_;
+  const double torso_half = kTorsoHalfHeight * stature_;
+  legs_ = part(MeshShape::Box, {0.10, 0.17, hip / 2}, {0, 0, hip / 2});
+  torso_ = part(MeshShape::Box, {0.11, 0.20, torso_half}, {0, 0, hip + torso_half});
+  neck_ = part(MeshShape::Cylinder, {0.05, 0.05, 0.05}, {0, 0, kNeckHeight * stature_});
+  head_ = part(MeshShape::Sphere, {kHeadRadius, kHeadRadius, kHeadRadius},
+               {0, 0, kHeadHeight * stature_});
   const Eigen::Vector3d upper_scale{kUpperArmRadius, kUpperArmRadius, human::kUpperArm_m / 2};
   const Eigen::Vector3d fore_scale{kForearmRadius, kForearmRadius, human::kForearm_m / 2};
   upper_arm_ = part(MeshShape::Cylinder, upper_scale, {0, 0, 1.2});
@@ -258,9 +266,10 @@ void HumanBody::poseKinematicParts(const HumanIntent& intent) {
   const Eigen::Isometry3d& T = params_.T_world_human;
   const Eigen::Vector3d lean(intent.torso_lean_m, 0, 0);
   torso_->setKinematicPose(
-      T * translation(Eigen::Vector3d(0, 0, kHipHeight + kTorsoHalfHeight) + lean));
-  neck_->setKinematicPose(T * translation(Eigen::Vector3d(0, 0, 1.50) + lean));
-  Eigen::Isometry3d T_human_head = translation(Eigen::Vector3d(0, 0, kHeadHeight) + lean);
+      T * translation(Eigen::Vector3d(0, 0, (kHipHeight + kTorsoHalfHeight) * stature_) + lean));
+  neck_->setKinematicPose(T * translation(Eigen::Vector3d(0, 0, kNeckHeight * stature_) + lean));
+  Eigen::Isometry3d T_human_head =
+      translation(Eigen::Vector3d(0, 0, kHeadHeight * stature_) + lean);
   T_human_head.linear() =
       Eigen::AngleAxisd(intent.head_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   head_->setKinematicPose(T * T_human_head);
@@ -270,7 +279,8 @@ void HumanBody::poseKinematicParts(const HumanIntent& intent) {
   const double side = arm_ == Arm::Right ? -1.0 : 1.0;
   const Eigen::Vector3d wrist =
       palm_->T_world_body() * Eigen::Vector3d(-human::kWristToPalm_m, 0, 0);
-  const Eigen::Vector3d shoulder = T * human::shoulder(arm_, intent.torso_lean_m);
+  const Eigen::Vector3d shoulder =
+      T * human::shoulder(arm_, params_.shoulder_height_m, intent.torso_lean_m);
   const Eigen::Vector3d pole = T.linear() * Eigen::Vector3d(-0.2, side * 0.6, -1.0);
   const Eigen::Vector3d elbow = elbowFor(shoulder, wrist, pole);
   upper_arm_->setKinematicPose(segmentPose(shoulder, elbow));
@@ -278,7 +288,8 @@ void HumanBody::poseKinematicParts(const HumanIntent& intent) {
 
   // The other arm hangs at the side, forearm a little forward.
   const Arm other = arm_ == Arm::Right ? Arm::Left : Arm::Right;
-  const Eigen::Vector3d rest_shoulder = human::shoulder(other, intent.torso_lean_m);
+  const Eigen::Vector3d rest_shoulder =
+      human::shoulder(other, params_.shoulder_height_m, intent.torso_lean_m);
   const Eigen::Vector3d rest_elbow = rest_shoulder + Eigen::Vector3d(0, 0, -human::kUpperArm_m);
   const Eigen::Vector3d rest_wrist = rest_elbow + Eigen::Vector3d(0.10, 0, -0.25);
   rest_upper_arm_->setKinematicPose(segmentPose(T * rest_shoulder, T * rest_elbow));
@@ -334,8 +345,8 @@ HumanBody::Joints HumanBody::joints() const {
   j.neck = neck_->T_world_body().translation();
   j.torso = torso_->T_world_body().translation();
   const Eigen::Isometry3d& T = params_.T_world_human;
-  j.hip_left = T * Eigen::Vector3d(0, 0.09, kHipHeight);
-  j.hip_right = T * Eigen::Vector3d(0, -0.09, kHipHeight);
+  j.hip_left = T * Eigen::Vector3d(0, 0.09, kHipHeight * stature_);
+  j.hip_right = T * Eigen::Vector3d(0, -0.09, kHipHeight * stature_);
   const ArmJoints active = arm(*upper_arm_, *forearm_, palm_->T_world_body().translation());
   const ArmJoints rest =
       arm(*rest_upper_arm_, *rest_forearm_, rest_hand_->T_world_body().translation());

@@ -99,6 +99,9 @@ class HumanBody {
   HumanParams params_;
   HumanBodyParams body_;
   Arm arm_;
+  /// Body heights are the nominal person's times this (shoulder height / nominal): a short
+  /// or tall person keeps the proportions.
+  double stature_;
 
   std::unique_ptr<RigidBody> legs_, torso_, head_, neck_;
   std::unique_ptr<RigidBody> upper_arm_, forearm_;            // active arm

@@ -55,6 +55,7 @@ SimWorld::SimWorld(const Scenario& scenario, const SimWorldOptions& options)
     : scenario_(scenario),
       seed_(options.seed.value_or(scenario.seed)),
       lighting_(lightingOf(scenario)),
+      light_(scaled(lightingFor(lighting_), static_cast<float>(scenario.light_level))),
       catalog_(catalogFor(scenario, options.catalog_file)),
       physics_(options.physics),
       behaviour_(scenario, seed_),
@@ -188,7 +189,7 @@ void SimWorld::render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_worl
   frame.stamp_s = time_s();
   frame.intrinsics = K;
   frame.T_world_camera = T_world_camera;
-  r.render(draw_items_, K, T_world_camera, lightingFor(lighting_), frame.bgr, depth_out);
+  r.render(draw_items_, K, T_world_camera, light_, frame.bgr, depth_out);
 }
 
 void SimWorld::render(const CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
@@ -227,7 +228,7 @@ void SimWorld::renderLabels(const CameraIntrinsics& K, const Eigen::Isometry3d& 
   Renderer& r = renderer();
   draw_items_.clear();
   collectDrawItems(draw_items_);
-  const Lighting light = lightingFor(lighting_);
+  const Lighting& light = light_;
   cv::Mat& full_depth = ideal_depth_m != nullptr ? *ideal_depth_m : label_full_depth_;
   r.render(draw_items_, K, T_world_camera, light, label_bgr_, full_depth);
   labels.create(K.height, K.width, CV_8UC1);

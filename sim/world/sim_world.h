@@ -99,6 +99,7 @@ class SimWorld {
   Scenario scenario_;
   std::uint64_t seed_;
   LightingPreset lighting_;
+  Lighting light_;  ///< The preset at the scenario's light level.
   std::vector<ObjectSpec> catalog_;
   BulletWorld physics_;
   ContactRecorder contacts_;

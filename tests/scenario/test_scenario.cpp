@@ -155,8 +155,9 @@ class TestScenario : public QObject {
     QCOMPARE(s.task == Task::FromHuman, !s.place.empty());
     for (const Sample& x : run(s, s.seed)) {
       QVERIFY2(finite(x.intent), qPrintable(QString("t=%1").arg(x.t)));
-      const double reach = human::distanceFromShoulder(x.intent.palm_target_human,
-                                                       s.human.active_arm, x.intent.torso_lean_m);
+      const double reach =
+          human::distanceFromShoulder(x.intent.palm_target_human, s.human.active_arm,
+                                      s.human.shoulder_height_m, x.intent.torso_lean_m);
       QVERIFY2(reach <= human::kMaxReach_m + 1e-9,
                qPrintable(QString("t=%1 reach %2").arg(x.t).arg(reach)));
       QVERIFY(x.intent.closure >= 0.0 && x.intent.closure <= 1.0);
@@ -460,8 +461,8 @@ class TestScenario : public QObject {
     QCOMPARE(s.human.active_arm, Arm::Left);
     QVERIFY(s.behaviour.hold_out.palm_human.isApprox(Eigen::Vector3d(0.45, 0.15, 1.05)));
     for (const Sample& x : run(s, s.seed)) {
-      QVERIFY(human::distanceFromShoulder(x.intent.palm_target_human, Arm::Left) <=
-              human::kMaxReach_m + 1e-9);
+      QVERIFY(human::distanceFromShoulder(x.intent.palm_target_human, Arm::Left,
+                                          human::kShoulderHeight_m) <= human::kMaxReach_m + 1e-9);
     }
   }
 
@@ -560,10 +561,12 @@ class TestScenario : public QObject {
   void reachClampIsReported() {
     bool clamped = false;
     const Eigen::Vector3d far{1.0, -0.15, 1.05};
-    const Eigen::Vector3d p = human::clampToReach(far, Arm::Right, 0.0, &clamped);
+    const Eigen::Vector3d p =
+        human::clampToReach(far, Arm::Right, human::kShoulderHeight_m, 0.0, &clamped);
     QVERIFY(clamped);
-    QVERIFY(std::abs(human::distanceFromShoulder(p, Arm::Right) - human::kMaxReach_m) < 1e-12);
-    human::clampToReach({0.45, -0.15, 1.05}, Arm::Right, 0.0, &clamped);
+    QVERIFY(std::abs(human::distanceFromShoulder(p, Arm::Right, human::kShoulderHeight_m) -
+                     human::kMaxReach_m) < 1e-12);
+    human::clampToReach({0.45, -0.15, 1.05}, Arm::Right, human::kShoulderHeight_m, 0.0, &clamped);
     QVERIFY(!clamped);
   }
 

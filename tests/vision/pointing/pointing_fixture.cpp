@@ -40,7 +40,8 @@ PointingScene::PointingScene(const PointingSetup& s) {
   sim::SimWorld& world = scene_->world();
   const Eigen::Vector3d target = targetCentre();
   const Eigen::Vector3d shoulder = world.scenario().human.T_world_human *
-                                   sim::human::shoulder(world.scenario().human.active_arm);
+                                   sim::human::shoulder(world.scenario().human.active_arm,
+                                                        world.scenario().human.shoulder_height_m);
   Eigen::Vector3d along = target - shoulder;  // horizontal pointing direction
   along.z() = 0.0;
   along.normalize();
