@@ -15,3 +15,5 @@ target_link_libraries(handover_episode PUBLIC handover_task handover_perception 
 add_executable(handover-run handover_run_main.cpp)
 target_link_libraries(handover-run PRIVATE handover_episode handover_voice)
 target_link_libraries(handover-run PRIVATE handover_translations)
+
+add_subdirectory(bench)
