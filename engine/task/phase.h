@@ -63,6 +63,9 @@ struct Blackboard {
   /// The goal whose target has been seen: once seen, losing it for good is vision_lost, not
   /// not_found.
   perception::Goal seen_goal = perception::Goal::None;
+  /// To-human: +1 watches the palm from beside it along the image's x, −1 from the other side
+  /// (FindHandPhase chooses).
+  double beside_side = 1.0;
 };
 
 struct PhaseInputs {

@@ -39,6 +39,10 @@ Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs&) {
   return T;
 }
 
+Eigen::Vector3d upToTrackingHeight(const PhaseContext& ctx, const Eigen::Vector3d& p_world_tcp) {
+  return Eigen::Vector3d(0, 0, std::max(0.0, ctx.workcell.lowest_track_tcp_z_m - p_world_tcp.z()));
+}
+
 void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   T_world_view_ = view_(ctx, in);
   // Looking again for a target seen before: not finding it means vision lost it (004 §VI-A).
@@ -58,15 +62,17 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
     out.perception.p_world_expected = *in.target->p_world_skeleton_hand;
   if (!ctx.board.holding)
     out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
-  // Looking again for a hand seen before: where the body tracker says the hand went (a jump
-  // can take it out of the watch pose's view), at the tracking distance from it.
-  if (out.near_human && ctx.board.seen_goal == goal_ && in.target->p_world_skeleton_hand) {
+  // Where the body tracker says the hand is, at the tracking distance from it: people stand
+  // where they like and hold their hand out high, low or aside, beyond the watch pose's view
+  // (and a jump takes a hand seen before out of it).
+  if (out.near_human && in.target->p_world_skeleton_hand) {
     const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
     Eigen::Vector3d p = *in.target->p_world_skeleton_hand -
                         R.col(2) * (ctx.settings.tracking_standoff_m + ctx.gripper.grasp_depth_m);
     p.x() = std::max(p.x(), watchPose(ctx, in).translation().x());
     if (relook_offset_)
       p += relook_offset_(ctx, in);
+    p += upToTrackingHeight(ctx, p);
     if ((p - T_world_view_.translation()).norm() > ctx.settings.find.relook_move_m)
       T_world_view_ = makePose(R, p);
   }

@@ -25,11 +25,16 @@ Eigen::Isometry3d homePose(const PhaseContext& ctx, const PhaseInputs& in);
 /// Home raised by 0.3 m: the RX90's elbow is near J3's limit at home, so every move starts up.
 Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs& in);
 
+/// Straight up from `p_world_tcp` to the lowest height the tcp tracks a hand from
+/// (WorkcellGeometry::lowest_track_tcp_z_m); zero when it is that high already. Tracking adds
+/// it to its goal, so the camera looks at a low hand from above its level.
+Eigen::Vector3d upToTrackingHeight(const PhaseContext& ctx, const Eigen::Vector3d& p_world_tcp);
+
 /// Waits, at a view pose, until perception reports the target (and its graspability).
 class FindTargetPhase : public Phase {
  public:
-  /// relook_offset: added to the view taken again from where the body tracker says the hand
-  /// went (nullptr: level with it).
+  /// relook_offset: added to the view taken from where the body tracker says the hand is
+  /// (nullptr: level with it).
   FindTargetPhase(const char* name, const char* announcement, perception::Goal goal, PoseFn view,
                   GoalOffset relook_offset = nullptr)
       : name_(name),

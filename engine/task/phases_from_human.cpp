@@ -20,6 +20,13 @@ Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
          Eigen::Vector3d::UnitZ() * ctx.board.grasp_raise_m;
 }
 
+/// Tracking the held object: at the grasp offset, and above it when it is held lower than the
+/// tcp can track from (the approach then goes in and down to the grasp).
+Eigen::Vector3d trackOffset(const PhaseContext& ctx, const PhaseInputs& in) {
+  const Eigen::Vector3d grip = gripOffset(ctx, in);
+  return grip + upToTrackingHeight(ctx, in.target->p_world + grip);
+}
+
 /// 000 §3E: while both hold the object the robot complies (admittance), and it learns whether
 /// the human still holds by pulling gently toward itself: a hand that holds resists (its arm
 /// is a spring), a hand that let go does not. 000 waits "until the human releases the object";
@@ -143,8 +150,9 @@ PhaseList fromHumanPhases() {
                         MovePhase::kNearHuman);
   const PhaseRef find = phases.add<FindTargetPhase>("find-object", announce::kHoldObjectOut,
                                                     perception::Goal::CarriedObject, &watchPose);
-  const PhaseRef track = phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
-                                                perception::Goal::CarriedObject, &gripOffset, find);
+  const PhaseRef track =
+      phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
+                             perception::Goal::CarriedObject, &trackOffset, find);
   phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false, track);
   phases.add<ClosePhase>(true, perception::Goal::CarriedObject, track);
   phases.add<WaitReleasePhase>();

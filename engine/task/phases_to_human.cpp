@@ -244,20 +244,46 @@ Eigen::Vector3d imageRightInWorld(const PhaseContext& ctx) {
   return x.normalized();
 }
 
-Eigen::Vector3d trackBesidePalm(const PhaseContext& ctx, const PhaseInputs&) {
-  return ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
+Eigen::Vector3d besidePalm(const PhaseContext& ctx, const PhaseInputs&) {
+  return ctx.board.beside_side * ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
+}
+
+/// Beside the palm, and above it when it is held lower than the tcp can track from.
+Eigen::Vector3d trackBesidePalm(const PhaseContext& ctx, const PhaseInputs& in) {
+  const Eigen::Vector3d beside = besidePalm(ctx, in);
+  return beside + upToTrackingHeight(ctx, in.target->p_world + beside);
 }
 
 /// The watch pose as far aside as the palm is tracked from, and level with the hand held out.
 Eigen::Isometry3d watchHandFromBeside(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Isometry3d T = watchPose(ctx, in);
-  T.translation() += ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx);
+  T.translation() += besidePalm(ctx, in);
   // Level with the hand the body tracker sees held out, before vision has it; the workcell's
   // height where it sees none.
   const auto& hand = in.target->p_world_skeleton_hand;
-  T.translation().z() = hand ? hand->z() : ctx.workcell.receiver_watch_z_m;
+  T.translation().z() = hand ? std::max(hand->z(), ctx.workcell.lowest_track_tcp_z_m)
+                              : ctx.workcell.receiver_watch_z_m;
   return T;
 }
+
+/// Finds the receiver's open hand, first choosing which side of it the camera watches from: the
+/// side nearer the robot's mid-plane (its base's y = 0). With the tool at its home orientation a
+/// tcp far to the side runs the wrist into its limits: a palm held out 0.10 m to the robot's
+/// right, watched 0.17 m further right, left the arm stuck short of it (population draws).
+/// Chosen once per look, from the body tracker's hand, so the side does not flip while a
+/// wandering hand crosses the middle.
+class FindHandPhase : public FindTargetPhase {
+ public:
+  using FindTargetPhase::FindTargetPhase;
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    if (const auto& hand = in.target->p_world_skeleton_hand) {
+      const double aside_y = ctx.settings.waypoints.beside_palm_m * imageRightInWorld(ctx).y();
+      ctx.board.beside_side =
+          std::abs(hand->y() + aside_y) <= std::abs(hand->y() - aside_y) ? 1.0 : -1.0;
+    }
+    FindTargetPhase::onStart(ctx, in);
+  }
+};
 
 /// From the table to the human high and from behind: the held object must not sweep through
 /// the space where the human's hand is waiting.
@@ -364,9 +390,9 @@ PhaseList toHumanPhases() {
   // High and from behind: straight from the table to the watch pose folds the elbow into J3's
   // limit and sweeps the object past the waiting hand.
   phases.add<MovePhase>("to-human", nullptr, &highWaypoint, &EngineSettings::transport_speed_m_s);
-  const PhaseRef find_hand = phases.add<FindTargetPhase>("find-hand", announce::kHoldHandOut,
-                                                         perception::Goal::LoadFreeHand,
-                                                         &watchHandFromBeside, &trackBesidePalm);
+  const PhaseRef find_hand =
+      phases.add<FindHandPhase>("find-hand", announce::kHoldHandOut, perception::Goal::LoadFreeHand,
+                                &watchHandFromBeside, &besidePalm);
   const PhaseRef track_hand =
       phases.add<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
                              perception::Goal::LoadFreeHand, &trackBesidePalm, find_hand);

@@ -106,6 +106,7 @@ WorkcellGeometry readWorkcellFile(const std::filesystem::path& file,
   view.rejectUnknown();
   g.watch_tcp_m = root.vector<3>("watch_tcp_m");
   g.receiver_watch_z_m = root.number("receiver_watch_z_m");
+  g.lowest_track_tcp_z_m = root.number("lowest_track_tcp_z_m");
   g.handover_waypoint_m = root.vector<3>("handover_waypoint_m");
   g.home_raise_m = root.number("home_raise_m");
   g.lift_from_table_m = root.number("lift_from_table_m");

@@ -29,6 +29,10 @@ struct WorkcellGeometry {
   Eigen::Vector3d watch_tcp_m = Eigen::Vector3d::Zero();
   /// Where find-hand looks for a receiver's hand when the body tracker sees none held out.
   double receiver_watch_z_m = 0.0;
+  /// The lowest the tcp watches and tracks a hand from: below it, near the base with the tool
+  /// at its home orientation, the elbow (J3) reaches its limit. A hand held lower is looked at
+  /// from this height, below the image's centre.
+  double lowest_track_tcp_z_m = 0.0;
   Eigen::Vector3d handover_waypoint_m = Eigen::Vector3d::Zero();
   double home_raise_m = 0.0;
   double lift_from_table_m = 0.0;

@@ -162,11 +162,14 @@ bool standsClear(const Eigen::Vector2d& xy) {
   return true;
 }
 
-// The robot's reach (resources/workcell.json "reach"): a hand farther than this from J2's axis
-// leaves no room to approach it from in front; nearer than the minimum the arm folds on itself.
+// The robot's reach (resources/workcell.json "reach": the tcp within 1.10 m of J2's axis): a
+// hand farther than this leaves no room for the tcp's stand-off over or in front of it.
 const Eigen::Vector3d kRobotShoulder(0.0, 0.0, 0.43);
-constexpr double kRobotMaxHandDistanceM = 1.0;
-constexpr double kRobotMinHandDistanceM = 0.45;
+constexpr double kRobotMaxHandDistanceM = 0.95;
+// The robot sees a hand from its watch pose (tcp 0.25 m ahead of the base, the camera 7.5 cm
+// behind the tcp) only beyond the Kinect's 0.4 m minimum range: a hand nearer the robot's base
+// than this is inside the arm's own workspace, where no handover should start.
+constexpr double kMinHandAheadM = 0.62;
 
 enum class Behaviour {
   Natural,
@@ -294,7 +297,7 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
   f["aside"] = bin(std::abs(aside), {{0.12, "within 0.12 m"}, {9.0, "0.12-0.35 m aside"}});
   f["turn"] = bin(std::abs(turn_deg), {{10.0, "within 10 deg"}, {99.0, "10-25 deg"}});
   f["height"] = bin(shoulder_h,
-                    {{1.35, "shoulder 1.25-1.35 m"}, {1.45, "1.35-1.45 m"}, {9.0, "1.45-1.55 m"}});
+                    {{1.35, "1.25-1.35 m"}, {1.45, "1.35-1.45 m"}, {9.0, "1.45-1.55 m"}});
   f["shirt"] = skin_like_shirt ? "skin-like" : "other";
   f["glove"] = glove ? "yes" : "no";
 
@@ -313,11 +316,11 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
       Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d palm_world = T_world_human * palm_human;
   const double robot_distance = (palm_world - kRobotShoulder).norm();
-  if (robot_distance > kRobotMaxHandDistanceM || robot_distance < kRobotMinHandDistanceM)
+  if (robot_distance > kRobotMaxHandDistanceM)
     return a;
   // The hand must be in front of the robot, not over the table or the conveyor (what stands
   // there is furniture to SF_body and the objects on the table would be in the way).
-  if (palm_world.x() < 0.35 || palm_world.z() < 0.55 || palm_world.z() > 1.35)
+  if (palm_world.x() < kMinHandAheadM || palm_world.z() < 0.55 || palm_world.z() > 1.35)
     return a;
   for (const FloorBox& b : kFurniture) {
     const Eigen::Vector2d p = palm_world.head<2>();
