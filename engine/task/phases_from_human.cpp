@@ -20,6 +20,17 @@ Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
          Eigen::Vector3d::UnitZ() * ctx.board.grasp_raise_m;
 }
 
+/// Where find looks for the held object, from the body tracker's hand: a giver holds it by its
+/// lower part and leaves the top free for the robot (000 Fig. 3), so the camera looks half the
+/// object's height above the hand; and it stands back by half the object's widest side, so the
+/// front of a long object, nearer than the hand, stays beyond the Kinect's 0.4 m minimum range.
+/// (A tall cereal box held low was above the view; a shoe box's front inside the range.)
+Eigen::Vector3d heldObjectView(const PhaseContext& ctx, const PhaseInputs&) {
+  const Eigen::Vector3d& size = ctx.task.object.size_m;
+  return -ctx.board.T_world_home.linear().col(2) * (0.5 * std::max(size.x(), size.y())) +
+         Eigen::Vector3d(0, 0, 0.5 * size.z());
+}
+
 /// Tracking the held object: at the grasp offset, and above it when it is held lower than the
 /// tcp can track from (the approach then goes in and down to the grasp).
 Eigen::Vector3d trackOffset(const PhaseContext& ctx, const PhaseInputs& in) {
@@ -148,8 +159,9 @@ PhaseList fromHumanPhases() {
   // Home faces the person: raising from it is a move in front of the human.
   phases.add<MovePhase>("raise", nullptr, &raisedHome, &EngineSettings::transport_speed_m_s,
                         MovePhase::kNearHuman);
-  const PhaseRef find = phases.add<FindTargetPhase>("find-object", announce::kHoldObjectOut,
-                                                    perception::Goal::CarriedObject, &watchPose);
+  const PhaseRef find =
+      phases.add<FindTargetPhase>("find-object", announce::kHoldObjectOut,
+                                  perception::Goal::CarriedObject, &watchPose, &heldObjectView);
   const PhaseRef track =
       phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
                              perception::Goal::CarriedObject, &trackOffset, find);

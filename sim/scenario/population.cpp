@@ -170,6 +170,8 @@ constexpr double kRobotMaxHandDistanceM = 0.95;
 // behind the tcp) only beyond the Kinect's 0.4 m minimum range: a hand nearer the robot's base
 // than this is inside the arm's own workspace, where no handover should start.
 constexpr double kMinHandAheadM = 0.62;
+/// The front of a held object may come this much nearer than a hand: 0.4 m to the camera then.
+constexpr double kHeldFrontSlackM = 0.04;
 
 enum class Behaviour {
   Natural,
@@ -334,6 +336,10 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
   // --- Object and place ---------------------------------------------------------------------
   const ObjectSpec& object = catalog[d.index(catalog.size())];
   f["object"] = object.name;
+  // A held object reaches toward the robot by half its depth (it stands in the hand square to
+  // the person): its front, too, must lie beyond the camera's minimum range from the watch pose.
+  if (!to_human && palm_world.x() - object.size_m.x() / 2 < kMinHandAheadM - kHeldFrontSlackM)
+    return a;
   const bool can_grip = graspable(object, grip);
 
   // --- Light --------------------------------------------------------------------------------
