@@ -1,6 +1,7 @@
 #include "engine/task/target_estimator.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace handover::task {
 
@@ -31,20 +32,34 @@ void TargetEstimator::reset() {
   min_body_distance_m_.reset();
 }
 
+namespace {
+
+/// The elevation of shoulder → hand, radians: −π/2 for an arm hanging straight down.
+double raisedFromShoulder(const SkeletonArm& arm) {
+  const Eigen::Vector3d d = arm.p_world_hand - arm.p_world_shoulder;
+  return std::atan2(d.z(), d.head<2>().norm());
+}
+
+}  // namespace
+
+BodySide heldOutArm(const Skeleton& skeleton) {
+  return raisedFromShoulder(skeleton.left) > raisedFromShoulder(skeleton.right) ? BodySide::Left
+                                                                                : BodySide::Right;
+}
+
 void TargetEstimator::readSkeleton(std::optional<Skeleton> skeleton, double dt_s) {
   skeleton_ = std::move(skeleton);
   if (!skeleton_ || !skeleton_->tracked) {
     target_.p_world_skeleton_hand.reset();
     return;
   }
-  // The arm held out to the robot (its hand nearer the robot's base axis), chosen once per
-  // episode: choosing by distance to the target would let one false detection switch it to
-  // the resting hand.
+  // The arm held out to the robot, chosen once per episode (choosing by distance to the target
+  // would let one false detection switch it to the resting hand): the one whose hand is raised
+  // more from its shoulder. A hand held out points forward, at most ~60° below the shoulder; a
+  // hanging one points nearly straight down. (Nearer the robot's base axis, as before, took a
+  // turned person's resting hand, which hung nearer the robot than the one held out.)
   if (!skeleton_side_)
-    skeleton_side_ = skeleton_->left.p_world_hand.head<2>().norm() <
-                             skeleton_->right.p_world_hand.head<2>().norm()
-                         ? BodySide::Left
-                         : BodySide::Right;
+    skeleton_side_ = heldOutArm(*skeleton_);
   const SkeletonArm& a = skeleton_->arm(*skeleton_side_);
   if (a.hand_confidence <= 0.0) {
     target_.p_world_skeleton_hand.reset();

@@ -36,6 +36,10 @@ class SightingMean {
   int count_ = 0, next_ = 0;
 };
 
+/// The arm a person holds out to the robot: the one whose hand is raised more from its
+/// shoulder (a hand held out points forward, a resting one hangs down).
+BodySide heldOutArm(const Skeleton& skeleton);
+
 class TargetEstimator {
  public:
   TargetEstimator(perception::Perception& perception, const control::ArmModel& model,

@@ -2,6 +2,7 @@
 // averaged stale sightings in after a clear), and the joint history gives the pose at exposure.
 
 #include <QtTest>
+#include <cmath>
 
 #include "engine/task/joint_history.h"
 #include "engine/task/target_estimator.h"
@@ -12,6 +13,41 @@ class TestTargetEstimator : public QObject {
   Q_OBJECT
 
  private slots:
+  void theArmHeldOutIsTheRaisedOne_data() {
+    QTest::addColumn<double>("person_yaw_deg");
+    QTest::addColumn<bool>("left_held_out");
+    // Facing the robot, and turned 28° with the resting hand nearer the robot's base than the
+    // one held out (a population draw: the nearer hand was taken and the robot tracked the
+    // hanging one).
+    QTest::newRow("facing, right held out") << 180.0 << false;
+    QTest::newRow("facing, left held out") << 180.0 << true;
+    QTest::newRow("turned, left held out") << -152.0 << true;
+    QTest::newRow("turned, right held out") << 152.0 << false;
+  }
+  void theArmHeldOutIsTheRaisedOne() {
+    QFETCH(double, person_yaw_deg);
+    QFETCH(bool, left_held_out);
+    // The person 0.88 m away, 0.12 m aside; human frame: x forward, y left.
+    const Eigen::Isometry3d T_world_human =
+        Eigen::Translation3d(0.88, 0.12, -0.25) *
+        Eigen::AngleAxisd(person_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+    auto arm = [&](double side, bool held_out) {
+      SkeletonArm a;
+      a.p_world_shoulder = T_world_human * Eigen::Vector3d(0, side * 0.19, 1.42);
+      // Held out: straight ahead of the shoulder, 0.37 m below it; resting: hanging at the side, a
+      // little forward.
+      a.p_world_hand = T_world_human * (held_out ? Eigen::Vector3d(0.30, side * 0.19, 1.05)
+                                                 : Eigen::Vector3d(0.13, side * 0.22, 0.80));
+      a.hand_confidence = 1.0;
+      return a;
+    };
+    Skeleton s;
+    s.tracked = true;
+    s.left = arm(1.0, left_held_out);
+    s.right = arm(-1.0, !left_held_out);
+    QCOMPARE(task::heldOutArm(s), left_held_out ? BodySide::Left : BodySide::Right);
+  }
+
   void meanOfTheLastSightings() {
     task::SightingMean mean;
     Eigen::Vector3d m;
