@@ -17,3 +17,5 @@ handover_add_test(test_phase_runner SOURCES test_phase_runner.cpp
   LIBS handover_episode LABELS quick)
 handover_add_test(test_target_estimator SOURCES test_target_estimator.cpp
   LIBS handover_task LABELS quick)
+handover_add_test(test_find_phases SOURCES test_find_phases.cpp
+  LIBS handover_task LABELS quick)

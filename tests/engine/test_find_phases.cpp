@@ -1,0 +1,147 @@
+// Where the find phases look, for people who stand anywhere and hold a hand out high, low or
+// aside (issue 18), driven with PhaseInputs a test writes (no robot, no simulator):
+//  - find looks from where the body tracker sees the hand on the first look (it did only when
+//    looking again: a hand aside or low was outside the watch pose's view, not_found);
+//  - never from lower than the workcell's lowest tracking height (lower, near the base, the
+//    elbow reaches J3's limit and the arm stops short);
+//  - from-human looks half the held object's height above the hand and stands back by half its
+//    widest side (a tall box held low was above the view, a long one's front inside the
+//    Kinect's minimum range);
+//  - to-human watches the palm from its side nearer the robot's mid-plane (from the far side a
+//    palm held to the robot's right ran the wrist into its limits).
+
+#include <QtTest>
+#include <optional>
+#include <string>
+
+#include "engine/control/arm_model.h"
+#include "engine/control/gripper_model.h"
+#include "engine/control/wrist_force.h"
+#include "engine/task/phases.h"
+#include "engine/task/workcell.h"
+
+using namespace handover;
+
+namespace {
+
+/// The shipped arm, gripper and workcell; a tracked person whose held-out hand the test places.
+struct Fixture {
+  explicit Fixture(task::TaskKind kind) {
+    Eigen::Matrix3d R;  // home: the tool axis along world +x, toward the person
+    R.col(0) = Eigen::Vector3d(0, 0, -1);
+    R.col(1) = Eigen::Vector3d(0, 1, 0);
+    R.col(2) = Eigen::Vector3d(1, 0, 0);
+    board.T_world_home.linear() = R;
+    arm.T_world_tcp = board.T_world_home;
+    arm.T_world_tcp.translation() = Eigen::Vector3d(0.25, 0.08, 1.10);
+    task.kind = kind;
+    task.object.id = 9;
+    task.object.size_m = Eigen::Vector3d(0.07, 0.07, 0.09);
+    phases = kind == task::TaskKind::ToHuman ? task::toHumanPhases() : task::fromHumanPhases();
+  }
+  task::Phase& phase(const std::string& name) {
+    for (std::size_t i = 0; i < phases.size(); ++i)
+      if (name == phases[i].name())
+        return phases[i];
+    qFatal("no phase %s", name.c_str());
+  }
+  task::PhaseInputs inputs(double in_phase_s) {
+    task::PhaseInputs in;
+    in.now_s = 10.0 + in_phase_s;
+    in.in_phase_s = in_phase_s;
+    in.dt_s = 0.004;
+    in.state = &state;
+    in.arm = &arm;
+    in.target = &target;
+    in.skeleton = &skeleton;
+    return in;
+  }
+  /// Where the phase sends the tcp, after its first cycle with the hand at p_hand.
+  Eigen::Vector3d viewFor(const char* name, const Eigen::Vector3d& p_hand) {
+    target.p_world_skeleton_hand = p_hand;
+    task::Phase& find = phase(name);
+    find.onStart(ctx, inputs(0.0));
+    task::PhaseCommand cmd;
+    find.onRunning(ctx, inputs(0.004), cmd);
+    if (cmd.motion != task::PhaseCommand::Motion::Pose)
+      qFatal("%s commands no pose", name);
+    return cmd.T_world_goal.translation();
+  }
+
+  task::EngineSettings settings;
+  control::ArmModel model = control::loadArmModel(control::defaultArmModelPath());
+  control::GripperModel gripper = control::loadGripperModel(control::defaultGripperModelPath());
+  task::WorkcellGeometry workcell = task::loadWorkcell().geometry;
+  task::TaskSpec task;
+  task::Blackboard board;
+  control::WristForceEstimator force{control::ToolMass{}};
+  RobotState state;
+  control::ArmData arm;
+  task::TargetView target;
+  std::optional<Skeleton> skeleton;
+  task::PhaseContext ctx{settings, model, gripper, workcell, task, board, force};
+  task::PhaseList phases;
+};
+
+}  // namespace
+
+class TestFindPhases : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void fromHumanLooksAtTheHeldObjectWhereverTheHandIs_data() {
+    QTest::addColumn<Eigen::Vector3d>("hand");
+    QTest::newRow("the catalogue's") << Eigen::Vector3d(0.65, 0.15, 0.80);
+    QTest::newRow("0.3 m to the robot's right") << Eigen::Vector3d(0.70, -0.30, 0.85);
+    QTest::newRow("0.3 m to its left, high") << Eigen::Vector3d(0.70, 0.30, 1.10);
+    QTest::newRow("low") << Eigen::Vector3d(0.75, 0.0, 0.55);
+  }
+  void fromHumanLooksAtTheHeldObjectWhereverTheHandIs() {
+    QFETCH(Eigen::Vector3d, hand);
+    Fixture f(task::TaskKind::FromHuman);
+    const Eigen::Vector3d view = f.viewFor("find-object", hand);
+    // Level with the hand across, half the object's height above it (or the lowest tracking
+    // height), at the tracking distance from it (the watch pose's x at the nearest), back by
+    // half the object's depth.
+    QVERIFY2(std::abs(view.y() - hand.y()) < 1e-9, qPrintable(QString::number(view.y())));
+    const double want_z =
+        std::max(hand.z() + 0.5 * f.task.object.size_m.z(), f.workcell.lowest_track_tcp_z_m);
+    QVERIFY2(std::abs(view.z() - want_z) < 1e-9, qPrintable(QString::number(view.z())));
+    const double standoff = f.settings.tracking_standoff_m + f.gripper.grasp_depth_m;
+    const double want_x = std::max(hand.x() - standoff, f.workcell.watch_tcp_m.x()) - 0.5 * 0.07;
+    QVERIFY2(std::abs(view.x() - want_x) < 1e-9, qPrintable(QString::number(view.x())));
+  }
+
+  void toHumanWatchesThePalmFromTheSideNearerTheMiddle_data() {
+    QTest::addColumn<Eigen::Vector3d>("hand");
+    QTest::newRow("the catalogue's") << Eigen::Vector3d(0.65, 0.15, 0.80);
+    QTest::newRow("to the robot's right") << Eigen::Vector3d(0.70, -0.10, 0.85);
+    QTest::newRow("far to the right") << Eigen::Vector3d(0.70, -0.30, 0.85);
+    QTest::newRow("far to the left") << Eigen::Vector3d(0.70, 0.30, 0.85);
+  }
+  void toHumanWatchesThePalmFromTheSideNearerTheMiddle() {
+    QFETCH(Eigen::Vector3d, hand);
+    Fixture f(task::TaskKind::ToHuman);
+    f.board.holding = true;
+    const Eigen::Vector3d view = f.viewFor("find-hand", hand);
+    const double beside = f.settings.waypoints.beside_palm_m;
+    // Beside the palm, by the settings' distance, on the side nearer y = 0.
+    QVERIFY2(std::abs(std::abs(view.y() - hand.y()) - beside) < 0.01,
+             qPrintable(QString("view y %1").arg(view.y())));
+    const double other_side_y = 2.0 * hand.y() - view.y();
+    QVERIFY2(std::abs(view.y()) <= std::abs(other_side_y) + 1e-9,
+             qPrintable(QString("view y %1, the other side %2").arg(view.y()).arg(other_side_y)));
+  }
+
+  void noViewBelowTheLowestTrackingHeight() {
+    // A hand held at 0.55 m (a short person, or a low offer): looked at from 0.76 m, not from
+    // its level, where the elbow cannot take the tool.
+    Fixture f(task::TaskKind::ToHuman);
+    f.board.holding = true;
+    const Eigen::Vector3d view = f.viewFor("find-hand", Eigen::Vector3d(0.70, 0.10, 0.55));
+    QCOMPARE(view.z(), f.workcell.lowest_track_tcp_z_m);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestFindPhases)
+#include "test_find_phases.moc"
