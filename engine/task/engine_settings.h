@@ -153,6 +153,26 @@ struct TablePickSettings {
   double back_waypoint_m = 0.01;
   /// In front of the object: arrived within this (ours); approach-object then goes in.
   double in_front_m = 0.004;
+  /// A hand of the person (the body tracker's, either arm) nearer the object than this is at
+  /// the object — pointing at it (002), reaching for it, touching it — or over it, in the lift's
+  /// way (measured from the vertical segment from the object up to the lift's height), and the
+  /// robot does not go there: over-object, touch-object, to-object and approach-object hold still
+  /// until it has left (ISO/TS 15066 §5.5.4: no motion toward a person inside the protective
+  /// separation). Ours,
+  /// from what lies around the two points: the fingers reach ~0.10 m from the tracked hand's
+  /// centre (the index fingertip lies 0.10 m ahead of it, docs/scenarios.md, Pointing); the
+  /// gripper's parts reach ~0.10 m from the grasp point (the body 0.085 m behind the tcp,
+  /// touch_object_past_near_face_m, the open pads 0.05 m to each side: √(0.085² + 0.05²)); so the
+  /// two touch from 0.20 m; the tracker's noise (2 cm per axis and frame) adds ~0.035 m on a
+  /// distance: 0.25 m. Measured in the catalogue (truth, from the task object's centre and the
+  /// segment above it): the pointing hand lies 0.18–0.22 m from the red cube, and the hand it then
+  /// holds out 0.08 m from the segment (0.22 m over the cube); receivers hold their hands out
+  /// 0.35 m from it (the wandering one comes to 0.23–0.32 m).
+  double hand_clearance_m = 0.25;
+  /// …and it has left once no hand was that near for this long (ours): 15 frames of the 30 Hz
+  /// tracker, so one noisy frame does not let the robot go (003 §III-B asks 5 frames in a row of
+  /// its handoff pose).
+  double hand_clear_s = 0.5;
 };
 
 /// The safe end (after a failure or a cancel).

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "engine/control/admittance.h"
 #include "engine/control/guarded_descent.h"
 #include "engine/control/tap_detector.h"
+#include "engine/robot/skeleton.h"
 #include "engine/task/announcements.h"
 #include "engine/task/phases.h"
 #include "engine/task/phases_common.h"
@@ -68,15 +70,73 @@ void poseNearTableObject(const PhaseContext& ctx, const Eigen::Isometry3d& T_wor
   out.max_speed_m_s = max_speed_m_s;
 }
 
+/// Whether a hand of the person is at the table object (TablePickSettings::hand_clearance_m):
+/// pointing at it, reaching for it, touching it. The pick holds still meanwhile; it goes on once
+/// no hand was that near for hand_clear_s. Both arms of the body tracker count (the one that
+/// points need not be the one held out later); without a tracker nothing is known, and nothing
+/// waits. One watch for the whole pick (over-object to approach-object): a hand that came
+/// during one phase must have left before the next moves.
+class HandAtObjectWatch {
+ public:
+  /// True while the pick must wait (updates the watch; call once a cycle).
+  bool blocks(const PhaseContext& ctx, const PhaseInputs& in) {
+    const TablePickSettings& s = ctx.settings.table_pick;
+    if (handNear(ctx, in, s.hand_clearance_m)) {
+      blocked_ = true;
+      clear_s_ = 0.0;
+    } else if (blocked_) {
+      clear_s_ += in.dt_s;
+      blocked_ = clear_s_ < s.hand_clear_s;
+    }
+    return blocked_;
+  }
+
+ private:
+  /// Near the object or over it: within `within_m` of the vertical segment from the pick point
+  /// up to where the lift takes it (WorkcellGeometry::lift_from_table_m), the space the gripper
+  /// goes through there — a hand held over the object is in the lift's way.
+  static bool handNear(const PhaseContext& ctx, const PhaseInputs& in, double within_m) {
+    if (!in.skeleton || !*in.skeleton || !(*in.skeleton)->tracked)
+      return false;
+    const Skeleton& body = **in.skeleton;
+    const Eigen::Vector3d& p_pick = ctx.board.p_world_object_pick;
+    for (const SkeletonArm* arm : {&body.left, &body.right}) {
+      if (!(arm->hand_confidence > 0.0))
+        continue;
+      const Eigen::Vector3d& p_hand = arm->p_world_hand;
+      Eigen::Vector3d p_column = p_pick;
+      p_column.z() =
+          std::clamp(p_hand.z(), p_pick.z(), p_pick.z() + ctx.workcell.lift_from_table_m);
+      if ((p_hand - p_column).norm() < within_m)
+        return true;
+    }
+    return false;
+  }
+  bool blocked_ = false;
+  double clear_s_ = 0.0;
+};
+
+/// The pick waiting for a hand to leave the object: still, perception on the object.
+PhaseResult waitForHand(const PhaseContext& ctx, PhaseCommand& out) {
+  out.perception.goal = perception::Goal::SurfaceObject;
+  out.perception.object_id = ctx.task.object.id;
+  out.motion = PhaseCommand::Motion::Hold;
+  return PhaseResult::running();
+}
+
 /// Freezes where the object was seen and goes above it.
 class OverObjectPhase : public Phase {
  public:
+  explicit OverObjectPhase(std::shared_ptr<HandAtObjectWatch> hand) : hand_(std::move(hand)) {}
   const char* name() const override { return "over-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
     ctx.board.p_world_object_pick = in.target->p_world_mean;
+    *hand_ = HandAtObjectWatch();
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    if (hand_->blocks(ctx, in))
+      return waitForHand(ctx, out);
     if (!ctx.settings.touch_object_top)
       return PhaseResult::success();
     poseNearTableObject(ctx, overObjectTop(ctx), ctx.settings.transport_speed_m_s, out);
@@ -85,6 +145,9 @@ class OverObjectPhase : public Phase {
                ? PhaseResult::success()
                : PhaseResult::running();
   }
+
+ private:
+  std::shared_ptr<HandAtObjectWatch> hand_;
 };
 
 /// Down onto the object's top until it bears on the gripper body, then up again. The grip's
@@ -96,6 +159,7 @@ class OverObjectPhase : public Phase {
 /// step over the threshold), then up by touch_object_rise_m.
 class TouchObjectPhase : public Phase {
  public:
+  explicit TouchObjectPhase(std::shared_ptr<HandAtObjectWatch> hand) : hand_(std::move(hand)) {}
   const char* name() const override { return "touch-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
@@ -113,6 +177,8 @@ class TouchObjectPhase : public Phase {
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     if (!ctx.settings.touch_object_top)
       return PhaseResult::success();
+    if (hand_->blocks(ctx, in))
+      return waitForHand(ctx, out);
     out.expect_contact = true;
     if (rising_) {  // clear of the top before to-object moves back
       poseNearTableObject(ctx, T_world_up_, ctx.settings.touch_object_rise_speed_m_s, out);
@@ -143,12 +209,14 @@ class TouchObjectPhase : public Phase {
   control::GuardedDescentState descent_;
   Eigen::Isometry3d T_world_up_ = Eigen::Isometry3d::Identity();
   bool rising_ = false;
+  std::shared_ptr<HandAtObjectWatch> hand_;
 };
 
 /// In front of the object, level at the grip's height: back first at the height it is at (the
 /// body's underside is only 3 cm over the top there), then down.
 class ToObjectPhase : public Phase {
  public:
+  explicit ToObjectPhase(std::shared_ptr<HandAtObjectWatch> hand) : hand_(std::move(hand)) {}
   const char* name() const override { return "to-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.transport_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
@@ -161,6 +229,8 @@ class ToObjectPhase : public Phase {
             : 0.0;  // straight from the table view
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    if (hand_->blocks(ctx, in))
+      return waitForHand(ctx, out);
     // Back at height first, a waypoint only: near it the body is behind the near face, and
     // down may begin.
     const TablePickSettings& pick = ctx.settings.table_pick;
@@ -179,6 +249,7 @@ class ToObjectPhase : public Phase {
 
  private:
   double lift_m_ = 0.0;
+  std::shared_ptr<HandAtObjectWatch> hand_;
 };
 
 /// 000 §3B: "it will move 20 mm in z direction toward the object before establishing any
@@ -187,6 +258,8 @@ class ToObjectPhase : public Phase {
 /// (a guarded descent along the tool axis, EngineSettings::approach_object).
 class SurfaceGraspApproachPhase : public Phase {
  public:
+  explicit SurfaceGraspApproachPhase(std::shared_ptr<HandAtObjectWatch> hand)
+      : hand_(std::move(hand)) {}
   const char* name() const override { return "approach-object"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
@@ -196,6 +269,8 @@ class SurfaceGraspApproachPhase : public Phase {
                                  descent_);
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    if (hand_->blocks(ctx, in))
+      return waitForHand(ctx, out);
     const control::DescentStatus status =
         control::stepGuardedDescent(ctx.settings.approach_object, descent_, in.arm->T_world_tcp,
                                     in.f_ext_world.head<3>(), in.dt_s);
@@ -211,6 +286,7 @@ class SurfaceGraspApproachPhase : public Phase {
 
  private:
   control::GuardedDescentState descent_;
+  std::shared_ptr<HandAtObjectWatch> hand_;
 };
 
 /// Straight up from the table, clear of the other objects (the tallest stands 0.27 m).
@@ -291,11 +367,72 @@ Eigen::Isometry3d highWaypoint(const PhaseContext& ctx, const PhaseInputs&) {
   return makePose(ctx.board.T_world_home.linear(), ctx.workcell.handover_waypoint_m);
 }
 
+/// The wrist's reading with the object held in the air, where nothing can touch it: over-palm
+/// takes it at its start, at the tracking distance from the hand (0.40 m); over-palm, onto-palm
+/// and wait-take measure what the person does against it. The estimator does not subtract a
+/// held object's weight (nor the sensor's drift since the tare), so the raw reading is the
+/// object's weight, ~4 N down for the cracker box, not zero. Taken at onto-palm's start instead,
+/// it held whatever the object already pressed on (pop-1801-5: a cracker box on a low forearm,
+/// 9 N up), and the compliance drove the object back into the person once it was free.
+struct InAirReading {
+  Eigen::Vector3d f_world = Eigen::Vector3d::Zero();
+};
+
+/// The object touches the person somewhere: the force over the reading in the air above the
+/// zero-force loop's contact threshold (ZeroForcePrioritySettings: 003 §IV-C's 5 N, held 30 ms,
+/// longer than the inertia of a move's start) — wherever it comes from, not only up from a palm
+/// or along a pull.
+class ObjectContact {
+ public:
+  void reset() { above_s_ = 0.0; }
+  bool update(const PhaseContext& ctx, const PhaseInputs& in, const InAirReading& in_air) {
+    const control::ZeroForcePrioritySettings& s = ctx.settings.zero_force;
+    const double f_n = (in.f_ext_world.head<3>() - in_air.f_world).norm();
+    above_s_ = f_n > s.contact_threshold_n ? above_s_ + in.dt_s : 0.0;
+    return above_s_ > s.contact_hold_s;
+  }
+
+ private:
+  double above_s_ = 0.0;
+};
+
+/// Over the palm (ApproachPhase to the palm) until the object meets the person on the way: it
+/// stops there, and onto-palm, which ends on the same contact, hands over to wait-take's
+/// compliance. Without the guard the level approach pushed on until the wrist read SF_force's
+/// 25 N: a cracker box over a low-held palm met the forearm rising behind it and pressed it
+/// with 21 N (pop-1801-5, truth).
+class OverPalmPhase : public ApproachPhase {
+ public:
+  OverPalmPhase(GoalOffset offset, PhaseRef track_phase, std::shared_ptr<InAirReading> in_air)
+      : ApproachPhase("over-palm", perception::Goal::LoadFreeHand, offset, true, track_phase),
+        in_air_(std::move(in_air)) {}
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
+    in_air_->f_world = in.f_ext_world.head<3>();
+    contact_.reset();
+    ApproachPhase::onStart(ctx, in);
+  }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    PhaseResult result = ApproachPhase::onRunning(ctx, in, out);
+    if (result.status == PhaseResult::Status::Running && contact_.update(ctx, in, *in_air_)) {
+      out.motion = PhaseCommand::Motion::Hold;
+      return PhaseResult::success();
+    }
+    return result;
+  }
+
+ private:
+  std::shared_ptr<InAirReading> in_air_;
+  ObjectContact contact_;
+};
+
 /// Lowers the object onto the palm until the palm bears it (the object's weight leaves the
 /// gripper) or the human already pulls on it: a guarded descent by at most onto_palm_depth_m
-/// (EngineSettings::onto_palm), the pull measured along the home tool axis.
+/// (EngineSettings::onto_palm), the pull measured along the home tool axis, both against the
+/// reading in the air; or until the object meets the person anywhere else (ObjectContact).
 class OntoPalmPhase : public Phase {
  public:
+  explicit OntoPalmPhase(std::shared_ptr<const InAirReading> in_air)
+      : in_air_(std::move(in_air)) {}
   const char* name() const override { return "onto-palm"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
@@ -303,7 +440,8 @@ class OntoPalmPhase : public Phase {
     goal.T_world_goal = in.arm->T_world_tcp;
     goal.T_world_goal.translation().z() -= ctx.settings.onto_palm_depth_m;
     goal.axis_world_given = ctx.board.T_world_home.linear().col(2);  // away from the robot
-    control::startGuardedDescent(ctx.settings.onto_palm, goal, in.f_ext_world.head<3>(), descent_);
+    control::startGuardedDescent(ctx.settings.onto_palm, goal, in_air_->f_world, descent_);
+    contact_.reset();
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     const control::DescentStatus status = control::stepGuardedDescent(
@@ -313,18 +451,30 @@ class OntoPalmPhase : public Phase {
     out.max_speed_m_s = descent_.max_speed_m_s;
     out.near_human = true;
     out.expect_contact = true;
+    if (contact_.update(ctx, in, *in_air_)) {
+      out.motion = PhaseCommand::Motion::Hold;
+      return PhaseResult::success();
+    }
     return status == control::DescentStatus::Moving ? PhaseResult::running()
                                                     : PhaseResult::success();
   }
 
  private:
   control::GuardedDescentState descent_;
+  std::shared_ptr<const InAirReading> in_air_;
+  ObjectContact contact_;
 };
 
 /// 000 §3E: both hold the object; the robot complies and lets go once the human pulls with
-/// the desired force, or taps (002).
+/// the desired force, or taps (002). The compliance yields to what the person does to the
+/// object — the force over the reading in the air (InAirReading) — not to the object's own
+/// weight: yielding to the raw reading drove the robot down (and toward the person, the
+/// sensor's drift) at (|f| − dead band) / D for as long as the palm gave way, pressing the object
+/// onto an open palm that never closes and the wrist behind it (never-grasps: 43.7 N on the
+/// forearm in vision at seed 301, 19.0 N in truth; the wrist read 16 N).
 class WaitTakePhase : public Phase {
  public:
+  explicit WaitTakePhase(std::shared_ptr<const InAirReading> in_air) : in_air_(std::move(in_air)) {}
   const char* name() const override { return "wait-take"; }
   const char* announcement() const override { return announce::kHereItIsTakeIt; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
@@ -344,7 +494,7 @@ class WaitTakePhase : public Phase {
     out.expect_contact = true;
     const Eigen::Vector3d f = in.f_ext_world.head<3>();
     out.motion = PhaseCommand::Motion::Twist;
-    out.twist_world.head<3>() = admittance_.update(f, in.dt_s);
+    out.twist_world.head<3>() = admittance_.update(f - in_air_->f_world, in.dt_s);
     const bool pulled = pull_.update(in.now_s, f);
     // 002's tap, only if enabled: an open palm bearing the object also raises the upward force,
     // and letting go then drops the object of a receiver who never closes the hand.
@@ -364,6 +514,7 @@ class WaitTakePhase : public Phase {
   control::PullRelease pull_;
   control::TapDetector tap_;
   bool release_on_tap_ = false;
+  std::shared_ptr<const InAirReading> in_air_;
 };
 
 Eigen::Isometry3d backOff(const PhaseContext& ctx, const PhaseInputs& in) {
@@ -380,10 +531,11 @@ PhaseList toHumanPhases() {
                         MovePhase::kNearHuman);
   phases.add<FindTargetPhase>("find-object", announce::kLookingForObject,
                               perception::Goal::SurfaceObject, &tableView);
-  phases.add<OverObjectPhase>();
-  phases.add<TouchObjectPhase>();
-  phases.add<ToObjectPhase>();
-  phases.add<SurfaceGraspApproachPhase>();
+  const auto hand_at_object = std::make_shared<HandAtObjectWatch>();
+  phases.add<OverObjectPhase>(hand_at_object);
+  phases.add<TouchObjectPhase>(hand_at_object);
+  phases.add<ToObjectPhase>(hand_at_object);
+  phases.add<SurfaceGraspApproachPhase>(hand_at_object);
   phases.add<ClosePhase>(false, perception::Goal::SurfaceObject, std::nullopt);
   phases.add<MovePhase>("lift", announce::kBringingIt, &liftObject,
                         &EngineSettings::leave_speed_m_s);
@@ -396,10 +548,10 @@ PhaseList toHumanPhases() {
   const PhaseRef track_hand =
       phases.add<TrackPhase>("track-hand", announce::kSeeHandKeepStill,
                              perception::Goal::LoadFreeHand, &trackBesidePalm, find_hand);
-  phases.add<ApproachPhase>("over-palm", perception::Goal::LoadFreeHand, &overPalm, true,
-                            track_hand);
-  phases.add<OntoPalmPhase>();
-  phases.add<WaitTakePhase>();
+  const auto in_air = std::make_shared<InAirReading>();
+  phases.add<OverPalmPhase>(&overPalm, track_hand, in_air);
+  phases.add<OntoPalmPhase>(in_air);
+  phases.add<WaitTakePhase>(in_air);
   phases.add<ReleasePhase>(nullptr, true);
   phases.add<MovePhase>("back-off", nullptr, &backOff, &EngineSettings::leave_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);

@@ -12,9 +12,11 @@ handover_add_test(test_engine_episodes SOURCES test_engine_episodes.cpp
 handover_add_test(test_engine_episodes_vision SOURCES test_engine_episodes.cpp
   LIBS handover_episode LABELS slow TIMEOUT 2400)
 target_compile_definitions(test_engine_episodes_vision PRIVATE
-  HANDOVER_EPISODES_VISION="natural-giver,natural-receiver,leaning-in,dark-giver,gloved-giver")
+  HANDOVER_EPISODES_VISION="natural-giver,natural-receiver,leaning-in,dark-giver,gloved-giver,never-grasps")
 handover_add_test(test_phase_runner SOURCES test_phase_runner.cpp
   LIBS handover_episode LABELS quick)
+handover_add_test(test_to_human_phases SOURCES test_to_human_phases.cpp
+  LIBS handover_task LABELS quick)
 handover_add_test(test_target_estimator SOURCES test_target_estimator.cpp
   LIBS handover_task LABELS quick)
 handover_add_test(test_find_phases SOURCES test_find_phases.cpp

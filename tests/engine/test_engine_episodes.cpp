@@ -61,8 +61,10 @@ QByteArray describe(const runner::EpisodeResult& r) {
   return QJsonDocument(runner::outcomeJson(r)).toJson(QJsonDocument::Compact);
 }
 
-/// 140 N is ISO/TS 15066's quasi-static limit for the hand; our SF_force default is far lower.
-constexpr double kHumanForceLimitN = 140.0;
+/// SF_force's limit (25 N; ISO/TS 15066's quasi-static limit for the hand, 140 N, is far
+/// higher): the largest force of the robot on the person, directly or through the object, in
+/// every episode, whatever its outcome (issue 18).
+const double kHumanForceLimitN = task::EngineSettings{}.safety.force_limit_toward_human_n;
 
 }  // namespace
 
@@ -115,7 +117,7 @@ void TestEngineEpisodes::catalogue() {
         1e3 * grasp.at_close.x(), 1e3 * grasp.at_close.y(), 1e3 * grasp.at_close.z(),
         1e3 * grasp.after_close.x(), 1e3 * grasp.after_close.y(), 1e3 * grasp.after_close.z());
   QVERIFY2(r.matchesExpected(), describe(r).constData());
-  QVERIFY2(r.max_human_contact_force_n < kHumanForceLimitN, describe(r).constData());
+  QVERIFY2(r.max_human_contact_force_n <= kHumanForceLimitN, describe(r).constData());
   if (r.engine.success) {
     QVERIFY(r.final_error_m.has_value());
     // Truth: 2–10 mm (what the colour-only lines of sight leave of the arm model's drift over
