@@ -89,6 +89,16 @@ struct ClosePhaseSettings {
   double pressing_fraction = 0.5;
   /// …or they stopped closed, narrower than this (ours).
   double closed_width_m = 0.003;
+  /// The pads close with at most this force per finger until they are within
+  /// wider_than_object_m of the object's widest side (TaskSpec's object), the grip's force from
+  /// there; stopped wider (the motor effort over pressing_fraction of it) for longer than
+  /// blocked_s, they are on something else — the hand that holds the object — and open. Ours:
+  /// 5 N is 003 §IV-C's deliberate touch, a quarter of the grip, and moves the 50 g fingers at
+  /// their full speed; the catalogue's closes stop within 1.5 mm of the object's narrower side
+  /// (truth), 1 cm leaves vision's error room; 0.1 s is 25 cycles of a stalled motor.
+  double light_force_n = 5.0;
+  double wider_than_object_m = 0.01;
+  double blocked_s = 0.1;
 };
 
 /// MovePhase: to a pose computed on entry, at one of the move speeds of EngineSettings.

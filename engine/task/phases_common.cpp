@@ -298,11 +298,33 @@ void ApproachPhase::startBackOff(PhaseContext& ctx, const PhaseInputs& in, doubl
 PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
   out.perception.goal = goal_;  // keep the track: SF_hand judges the fingers from it
   out.perception.object_id = ctx.task.object.id;
-  out.gripper = GripperCommand{0.0, ctx.settings.grip_force_n};
   out.about_to_close = true;
   out.expect_contact = true;  // the fingers squeeze the object: the wrist feels it, on purpose
   out.near_human = human_holds_;
   const ClosePhaseSettings& s = ctx.settings.close_phase;
+  // The grip's force only once the pads are as near as the object is wide (its widest side, so
+  // any way it stands between them): wider, what they meet is not the object — the hand that
+  // holds it — and they press on it with close_phase.light_force_n at most. A pad on a giver's
+  // palm squeezed it with the full 20 N (pop-7-16: a red cube held in a hand turned aside, the
+  // fingers stopped at 7.6 cm; 28.8 N on the palm with the gripper body's push).
+  const double widest_m = std::max(ctx.task.object.size_m.x(), ctx.task.object.size_m.y());
+  const bool around_object =
+      !(widest_m > 0.0) || in.state->gripper_width_m <= widest_m + s.wider_than_object_m;
+  out.gripper = GripperCommand{0.0, around_object ? ctx.settings.grip_force_n : s.light_force_n};
+  blocked_s_ = !around_object && in.state->gripper_force_n > s.pressing_fraction * s.light_force_n
+                   ? blocked_s_ + in.dt_s
+                   : 0.0;
+  if (blocked_s_ > s.blocked_s) {
+    // Stopped wider than the object: off the hand, and again with the grasp raised as after a
+    // blocked approach (the pads onto the object's free top band).
+    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+    ctx.board.grasp_raise_m =
+        std::min(ctx.settings.max_grasp_raise_m,
+                 ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
+    const char* why = "the fingers stopped wider than the object: not squeezing what holds it";
+    return retry_phase_ ? PhaseResult::retry(*retry_phase_, why)
+                        : PhaseResult::failed(human_holds_ ? "safety_hand" : "not_graspable", why);
+  }
   if (in.in_phase_s < s.settle_s)
     return PhaseResult::running();
   // Settled: the motor effort says the fingers press on something, or they stopped closed.

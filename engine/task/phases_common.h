@@ -149,6 +149,7 @@ class ClosePhase : public Phase {
   const char* name() const override { return "close"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.grasp_s; }
   const char* timeoutFailure() const override { return "dropped"; }
+  void onStart(PhaseContext&, const PhaseInputs&) override { blocked_s_ = 0.0; }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
   std::optional<PhaseRef> retryTarget() const override { return retry_phase_; }
 
@@ -156,6 +157,7 @@ class ClosePhase : public Phase {
   bool human_holds_;
   perception::Goal goal_;
   std::optional<PhaseRef> retry_phase_;
+  double blocked_s_ = 0.0;  ///< How long the pads have been stopped wider than the object.
 };
 
 /// Moves the tcp to a pose computed on entry.

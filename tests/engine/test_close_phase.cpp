@@ -1,0 +1,147 @@
+// The close (ClosePhase, both flows) driven with PhaseInputs a test writes: the pads close with
+// the grip's force only around the object; stopped wider than it, they are on the hand that
+// holds it and open again. A pad on a giver's palm squeezed it with the full 20 N per finger
+// (population seed 7 #16: a red cube held in a hand turned aside; 28.8 N on the palm).
+
+#include <QtTest>
+#include <optional>
+#include <string>
+
+#include "engine/control/arm_model.h"
+#include "engine/control/gripper_model.h"
+#include "engine/control/wrist_force.h"
+#include "engine/task/phases.h"
+
+using namespace handover;
+
+namespace {
+
+struct Fixture {
+  explicit Fixture(task::TaskKind kind) {
+    task.kind = kind;
+    task.object.id = 2;
+    task.object.size_m = Eigen::Vector3d(0.05, 0.05, 0.05);  // the red cube
+    phases = kind == task::TaskKind::FromHuman ? task::fromHumanPhases() : task::toHumanPhases();
+  }
+  task::Phase& close() {
+    for (std::size_t i = 0; i < phases.size(); ++i)
+      if (std::string("close") == phases[i].name())
+        return phases[i];
+    qFatal("no close phase");
+  }
+  task::PhaseInputs inputs(double in_phase_s) {
+    task::PhaseInputs in;
+    in.now_s = 10.0 + in_phase_s;
+    in.in_phase_s = in_phase_s;
+    in.dt_s = 0.004;
+    in.state = &state;
+    in.arm = &arm;
+    in.target = &target;
+    in.skeleton = &skeleton;
+    return in;
+  }
+
+  task::EngineSettings settings;
+  control::ArmModel model;
+  control::GripperModel gripper;
+  task::WorkcellGeometry workcell;
+  task::TaskSpec task;
+  task::Blackboard board;
+  control::WristForceEstimator force{control::ToolMass{}};
+  RobotState state;
+  control::ArmData arm;
+  task::TargetView target;
+  std::optional<Skeleton> skeleton;
+  task::PhaseContext ctx{settings, model, gripper, workcell, task, board, force};
+  task::PhaseList phases;
+};
+
+}  // namespace
+
+class TestClosePhase : public QObject {
+  Q_OBJECT
+
+ private slots:
+  /// Wider than the cube's widest side and a centimetre, 5 N per finger; from there the grip's
+  /// 20 N (before: 20 N all the way).
+  void theGripsForceOnlyAroundTheObject() {
+    Fixture f(task::TaskKind::FromHuman);
+    task::Phase& close = f.close();
+    close.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = 0.09;
+    f.state.gripper_force_n = 0.0;
+    task::PhaseCommand cmd;
+    close.onRunning(f.ctx, f.inputs(0.0), cmd);
+    QVERIFY(cmd.gripper.has_value());
+    QCOMPARE(cmd.gripper->width_m, 0.0);
+    QCOMPARE(cmd.gripper->force_n, f.settings.close_phase.light_force_n);
+    f.state.gripper_width_m = 0.055;
+    cmd = {};
+    close.onRunning(f.ctx, f.inputs(0.004), cmd);
+    QCOMPARE(cmd.gripper->force_n, f.settings.grip_force_n);
+  }
+
+  /// The pads stalled at 7.6 cm on a 5 cm cube (what pop-7-16's fingers did on the palm): open
+  /// within 0.1 s, the grasp raised, back to tracking; never "holding" (before: held, squeezing
+  /// the palm for the whole wait-release).
+  void stoppedWiderThanTheObjectTheyOpen() {
+    Fixture f(task::TaskKind::FromHuman);
+    task::Phase& close = f.close();
+    close.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = 0.0755;
+    f.state.gripper_force_n = f.settings.grip_force_n;  // stalled, the motor at its budget
+    int cycles = 0;
+    task::PhaseResult r;
+    task::PhaseCommand cmd;
+    for (; cycles < 200; ++cycles) {
+      cmd = {};
+      r = close.onRunning(f.ctx, f.inputs(0.004 * cycles), cmd);
+      if (r.status != task::PhaseResult::Status::Running)
+        break;
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Retry));
+    QVERIFY2(cycles * 0.004 <= 0.11, qPrintable(QString::number(cycles)));
+    QVERIFY(!f.board.holding);
+    QCOMPARE(cmd.gripper->width_m, f.settings.open_width_m);
+    QCOMPARE(f.board.grasp_raise_m, f.settings.blocked_grasp_raise_m);
+  }
+
+  /// On the table (to-human's close has no retry) the same stop fails without holding.
+  void onTheTableTheyFailInstead() {
+    Fixture f(task::TaskKind::ToHuman);
+    task::Phase& close = f.close();
+    close.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = 0.08;
+    f.state.gripper_force_n = f.settings.close_phase.light_force_n;
+    task::PhaseResult r;
+    for (int i = 0; i < 200 && r.status == task::PhaseResult::Status::Running; ++i) {
+      task::PhaseCommand cmd;
+      r = close.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Failure));
+    QVERIFY(!f.board.holding);
+  }
+
+  /// Around the cube the close is as before: settled 0.4 s, pressing, held.
+  void aroundTheObjectItHolds() {
+    Fixture f(task::TaskKind::FromHuman);
+    task::Phase& close = f.close();
+    close.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = 0.0502;
+    f.state.gripper_force_n = f.settings.grip_force_n;
+    int cycles = 0;
+    task::PhaseResult r;
+    for (; cycles < 200; ++cycles) {
+      task::PhaseCommand cmd;
+      r = close.onRunning(f.ctx, f.inputs(0.004 * cycles), cmd);
+      if (r.status != task::PhaseResult::Status::Running)
+        break;
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Success));
+    QVERIFY(f.board.holding);
+    QVERIFY(cycles * 0.004 >= f.settings.close_phase.settle_s - 1e-9);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestClosePhase)
+#include "test_close_phase.moc"
