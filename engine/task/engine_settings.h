@@ -151,6 +151,15 @@ struct WaitTakeSettings {
   /// Neither pull nor tap counts before this long on the palm (ours): the palm taking the
   /// object's weight is itself a rise of the upward force.
   double settle_s = 0.5;
+  /// Or the person has drawn the object this far toward themselves (along the home tool axis,
+  /// since wait-take began) and still pulls with at least drawn_min_pull_n (ours): a weak pull
+  /// never reaches release_pull_n against a compliant robot, because the taking arm's own
+  /// stiffness takes up the pull as the hand moves (population draws pulling 6–10 N: all
+  /// timed out, the wrist reading 1.5–3.5 N while the hand drew the object 1.5 cm in 5 s).
+  /// 2 cm is four times the hand's tremor and the tracking noise; 1 N is twice the wrist's
+  /// noise after the in-air reading is subtracted.
+  double drawn_release_m = 0.02;
+  double drawn_min_pull_n = 1.0;
 };
 
 /// To-human, the table pick's waypoints (over-object, to-object).

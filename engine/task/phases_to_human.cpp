@@ -338,7 +338,7 @@ Eigen::Isometry3d watchHandFromBeside(const PhaseContext& ctx, const PhaseInputs
   // height where it sees none.
   const auto& hand = in.target->p_world_skeleton_hand;
   T.translation().z() = hand ? std::max(hand->z(), ctx.workcell.lowest_track_tcp_z_m)
-                              : ctx.workcell.receiver_watch_z_m;
+                             : ctx.workcell.receiver_watch_z_m;
   return T;
 }
 
@@ -431,8 +431,7 @@ class OverPalmPhase : public ApproachPhase {
 /// reading in the air; or until the object meets the person anywhere else (ObjectContact).
 class OntoPalmPhase : public Phase {
  public:
-  explicit OntoPalmPhase(std::shared_ptr<const InAirReading> in_air)
-      : in_air_(std::move(in_air)) {}
+  explicit OntoPalmPhase(std::shared_ptr<const InAirReading> in_air) : in_air_(std::move(in_air)) {}
   const char* name() const override { return "onto-palm"; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
@@ -478,7 +477,7 @@ class WaitTakePhase : public Phase {
   const char* name() const override { return "wait-take"; }
   const char* announcement() const override { return announce::kHereItIsTakeIt; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
-  void onStart(PhaseContext& ctx, const PhaseInputs&) override {
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
     control::AdmittanceSettings a = ctx.settings.admittance;
     a.damping_ns_m *= ctx.settings.wait_take.damping_factor;  // the taking hand must feel it
     admittance_ = control::Admittance(a);
@@ -488,6 +487,7 @@ class WaitTakePhase : public Phase {
     pull_ = control::PullRelease(pull);
     tap_ = control::TapDetector(ctx.settings.tap);
     release_on_tap_ = ctx.settings.release_on_tap;
+    p_world_start_ = in.arm->T_world_tcp.translation();
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     out.near_human = true;
@@ -506,10 +506,17 @@ class WaitTakePhase : public Phase {
       pull_.reset();
       return PhaseResult::running();
     }
-    return pulled || tapped ? PhaseResult::success() : PhaseResult::running();
+    // Drawn toward the person while they still pull: taken, however weak the pull.
+    const Eigen::Vector3d toward_person = ctx.board.T_world_home.linear().col(2);
+    const WaitTakeSettings& s = ctx.settings.wait_take;
+    const bool drawn = (in.arm->T_world_tcp.translation() - p_world_start_).dot(toward_person) >=
+                           s.drawn_release_m &&
+                       (f - in_air_->f_world).dot(toward_person) >= s.drawn_min_pull_n;
+    return pulled || tapped || drawn ? PhaseResult::success() : PhaseResult::running();
   }
 
  private:
+  Eigen::Vector3d p_world_start_ = Eigen::Vector3d::Zero();
   control::Admittance admittance_;
   control::PullRelease pull_;
   control::TapDetector tap_;

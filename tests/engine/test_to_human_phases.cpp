@@ -159,6 +159,42 @@ class TestToHumanPhases : public QObject {
     QVERIFY2(cycles * 0.004 > 0.5 && cycles * 0.004 < 0.7, qPrintable(QString::number(cycles)));
   }
 
+  /// A weak pull (3 N, under release_pull_n's 5 N) that has drawn the object 2.5 cm toward the
+  /// person lets go: against a compliant robot the taking arm's own stiffness takes up a weak
+  /// pull as the hand moves, and 6–10 N pulls all timed out. The travel alone (no pull left) or
+  /// the pull alone (not drawn in) does not.
+  void waitTakeLetsGoWhenAWeakPullDrawsTheObjectIn_data() {
+    QTest::addColumn<double>("pull_n");
+    QTest::addColumn<double>("drawn_m");
+    QTest::addColumn<bool>("released");
+    QTest::newRow("weak pull, drawn in") << 3.0 << 0.025 << true;
+    QTest::newRow("weak pull, not drawn") << 3.0 << 0.0 << false;
+    QTest::newRow("drawn, no pull") << 0.0 << 0.025 << false;
+    QTest::newRow("weak pull, drawn 1 cm") << 3.0 << 0.01 << false;
+  }
+  void waitTakeLetsGoWhenAWeakPullDrawsTheObjectIn() {
+    QFETCH(double, pull_n);
+    QFETCH(double, drawn_m);
+    QFETCH(bool, released);
+    Fixture f;
+    f.board.holding = true;
+    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));
+    f.phase("onto-palm").onStart(f.ctx, f.inputs(0.0));
+    task::Phase& wait = f.phase("wait-take");
+    wait.onStart(f.ctx, f.inputs(0.0));
+    f.f_world.x() += pull_n;
+    // The person has drawn the tcp along the tool axis (toward them) by drawn_m.
+    f.arm.T_world_tcp.translation() += f.board.T_world_home.linear().col(2) * drawn_m;
+    bool done = false;
+    for (int i = 0; i < 500 && !done; ++i) {  // 2 s
+      task::PhaseCommand cmd;
+      done = wait.onRunning(f.ctx, f.inputs(0.004 * i), cmd).status ==
+             task::PhaseResult::Status::Success;
+    }
+    QCOMPARE(done, released);
+  }
+
   /// The reading in the air is the one over-palm starts with, at the tracking distance: an
   /// object already pressing on the person when onto-palm starts (a forearm behind a low palm,
   /// 9 N up) is not taken for the free object, and wait-take then yields to that push. Taken at
