@@ -52,6 +52,7 @@ void VisionPerception::reset() {
   p_world_track_.reset();
   track_cylinders_.clear();
   track_hand_zones_.clear();
+  fingers_seen_ = false;
 }
 
 const Percept& VisionPerception::perceive(const Request& request, const CameraFrame& frame) {
@@ -79,6 +80,7 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   out_.bearing_camera_grasp.reset();
   if (request.goal != last_goal_) {  // a new target: no confirmation or track carries over
     patch_.reset();
+    fingers_seen_ = false;
     surface_agreeing_ = 0;
     p_world_track_.reset();
     track_cylinders_.clear();
@@ -90,6 +92,7 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   expected_ = request.p_world_expected;
   if (expected_ && !expected_->allFinite())
     expected_.reset();
+  request_expected_ = expected_;
   const bool in_hand = request.goal == Goal::CarriedObject || request.goal == Goal::LoadFreeHand;
   if (in_hand && !expected_ && p_world_track_ &&
       frame.stamp_s - track_stamp_s_ <= settings_.track_memory_s)
@@ -116,8 +119,6 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   if (has_depth) {
     exclude_.create(depth_.size());
     exclude_.setTo(0);
-    hand_pixels_.create(depth_.size());
-    hand_pixels_.setTo(0);
   }
 
   switch (request.goal) {
@@ -235,12 +236,6 @@ bool VisionPerception::nearerToExpected(
   const double da = (T * a_camera - *p_world_expected).norm();
   const double db = (T * b_camera - *p_world_expected).norm();
   return da + settings_.prefer_expected_margin_m < db;
-}
-
-void VisionPerception::addHandPixels(const cv::Mat1b& mask) {
-  if (mask.size() != hand_pixels_.size())
-    return;
-  cv::bitwise_or(hand_pixels_, mask, hand_pixels_);
 }
 
 void VisionPerception::addToExclusion(const cv::Mat1b& mask, const CameraFrame& frame,
@@ -445,31 +440,51 @@ void VisionPerception::carriedObject(const CameraFrame& frame) {
   if (width > 0.0)
     out_.object_width_m = width;
 
-  // SF_hand: the fingers of both detectors' hands (the skin mask only where colour worked).
-  if (w_arm)
-    addHandPixels(w.hand_mask);
-  if (s_ok) {
-    // Colour cannot tell a skin-coloured object (gloved-giver's wooden block) or one that
-    // warm light turns skin-coloured (warm-light's yellow sponge) from skin; depth can: what
-    // the wrist model found on the object's fitted face is the object, since fingers across
-    // it stand a finger's thickness (1.6 cm) in front of that face and are hand to it too.
-    // Measured in gloved-giver at 0.45 m: the skin mask on the block covered 0.58 of the
-    // closing area, the true hand 0.07.
-    if (w_ok && w.object_mask.size() == s->hand_mask.size()) {
-      cv::subtract(s->hand_mask, w.object_mask, skin_hand_);
-      addHandPixels(skin_hand_);
-    } else {
-      addHandPixels(s->hand_mask);
-    }
+  // Where the pads go: grip_below_top_m below the object's top (as on the table and in the
+  // truth perception), not GA's centre, which lies as low as GA reaches — onto the hand below
+  // a short object (measured on the 9–11.5 cm cup, mug and can: GA's centre up to 2.5 cm under
+  // the true grasp point, the pads' band over the giver's top finger).
+  if (grasp == &w.grasp)
+    cv::bitwise_or(w.object_mask, w.hand_mask, held_);
+  else
+    cv::bitwise_or(s->object_mask, s->hand_mask, held_);
+  const std::optional<Eigen::Vector3d> p_camera_grip = heldGraspPoint(
+      *grasp, held_, depth_, frame.intrinsics, frame.T_world_camera, settings_.fingers);
+  if (!p_camera_grip)
+    return;
+  out_.p_camera_grasp_centre = *p_camera_grip;
+  // SF_hand: fingers across the pads' band, by depth (fingers_in_grasp_area.h).
+  fingers_ = checkFingersInGraspArea(*grasp, *p_camera_grip, held_, depth_, frame.intrinsics,
+                                     frame.T_world_camera, fingers_ws_, settings_.fingers);
+  // The cue is about where the pads will close only when this frame's grasp point is where
+  // the engine expects it (its grasp point in the approach, its last sighting while tracking):
+  // farther than the pads' height, the band checked and the band the pads close on do not
+  // overlap — this frame's "object" is another part of the hand (measured on the 4.5–5 cm
+  // pill bottle and spice jar at 0.45–0.5 m: the wrist model's object on the fingers, 3–13 cm
+  // off, its band "covered"). It then says nothing either way. (Only against the engine's
+  // point: this perception's own track is Eq. 5's corner, not a grasp point.)
+  if (request_expected_) {
+    fingers_.offset_m = (frame.T_world_camera * *p_camera_grip - *request_expected_).norm();
+    fingers_.off_target = fingers_.offset_m > settings_.fingers.pad_depth_m;
   }
-  const Eigen::Vector3d p_camera_grip(grasp->p_camera_centre.x(), grasp->p_camera_centre.y(),
-                                      grasp->p_camera_nearest.z());
-  if (grasp->p_camera_centre.z() > 0.0)
-    out_.p_camera_grasp_centre = p_camera_grip;
-  fingers_ = checkFingersInGraspArea(*grasp, p_camera_grip, hand_pixels_, depth_, frame.intrinsics,
-                                     settings_.fingers);
-  if (fingers_.known)
+  if (fingers_.known && !fingers_.off_target) {
     out_.fingers_in_grasp_area = fingers_.fingers;
+    fingers_seen_ = fingers_.fingers;
+    fingers_seen_stamp_s_ = frame.stamp_s;
+  } else if (fingers_seen_ && frame.stamp_s - fingers_seen_stamp_s_ <= settings_.track_memory_s) {
+    // Fingers were across the grasp area when last they could be seen there: they still are,
+    // until a frame shows otherwise. The last frames before the depth sensor's range ends are
+    // the ones that cannot (fingers_in_grasp_area.h: min_depth_range_m), and the engine holds
+    // the cue only for a second of sightings.
+    out_.fingers_in_grasp_area = true;
+  }
+  // Fingers across the object hide its grasp area, and Eq. 4 measures them with it (measured on
+  // the 7 cm cyan cup with fingers across: the wrist model's object took in the fingers and the
+  // hand beside, 8.8–9.1 cm wide against Grip_width's 9 cm, "not graspable" in 4 of 9 views):
+  // it cannot tell the object's graspability; SF_hand tells why not to close. (This frame's GA,
+  // whether or not it is where the engine expects its target.)
+  if (fingers_.known && fingers_.fingers)
+    out_.graspable.reset();
 }
 
 std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(

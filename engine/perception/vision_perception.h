@@ -4,7 +4,8 @@
 //  - CarriedObject (from-human): the wrist model (000 Eq. 3) first — depth only, so it works
 //    with gloves and in darkness —, skin colour (000 Eq. 2) as the cross-check and fallback;
 //    graspability and width from the grasp area (Eq. 4), the tracking point of Eq. 5, and
-//    SF_hand's fingers-in-grasp-area cue from both detectors' hand masks;
+//    the grasp point grip_below_top_m below the object's top, and SF_hand's fingers-in-grasp-area
+//    cue from depth (fingers_in_grasp_area.h);
 //  - LoadFreeHand (to-human delivery): the skin detector's open palm (002), else the wrist
 //    model's hand (its mask's middle point) when colour fails (dark, gloves);
 //  - SurfaceObject (to-human pick): the SIFT detector on the object database, for
@@ -139,6 +140,8 @@ class VisionPerception : public Perception {
                : nullptr;
   }
   const FingersInGraspArea& fingersCheck() const { return fingers_; }
+  /// The last check's window, faces and in-front pixels (diagnostics).
+  const FingersWorkspace& fingersWorkspace() const { return fingers_ws_; }
   const BodyProximity& bodyProximity() const { return body_.last(); }
   /// Which detector the last percept's target came from ("wrist", "skin", "surface", "").
   const std::string& source() const { return source_; }
@@ -169,7 +172,6 @@ class VisionPerception : public Perception {
   /// target's world point only (a wrong mask must not hide the torso).
   void addToExclusion(const cv::Mat1b& mask, const CameraFrame& frame,
                       const Eigen::Vector3d& p_world_target);
-  void addHandPixels(const cv::Mat1b& mask);
   /// Skin-coloured pixels within reach of the target: the bare forearm up to the elbow.
   void excludeSkinArm(const CameraFrame& frame, const Eigen::Vector3d& p_world_target);
   /// The wrist model's hand, object and forearm masks and its forearm cylinder, when it found
@@ -204,12 +206,17 @@ class VisionPerception : public Perception {
   int surface_target_id_ = -1;
   std::string source_;
   FingersInGraspArea fingers_;
+  FingersWorkspace fingers_ws_;
+  bool fingers_seen_ = false;  // the last cue given from a check (SF_hand), and when
+  double fingers_seen_stamp_s_ = 0.0;
+  cv::Mat1b held_;  // the hand and the object of the detector the target came from
 
   // The own track (track_memory_s): the last accepted hand or carried-object target.
   std::optional<Eigen::Vector3d> p_world_track_;
   double track_stamp_s_ = 0.0;
   std::string track_source_;                 // the detector that gave it
   std::optional<Eigen::Vector3d> expected_;  // this frame's expected target (world)
+  std::optional<Eigen::Vector3d> request_expected_;  // ...as the engine gave it (not the own track)
 
   // Surface confirmation: consecutive hits agreeing in the world.
   int surface_agreeing_ = 0;
@@ -217,13 +224,12 @@ class VisionPerception : public Perception {
 
   // Per-frame buffers.
   cv::Mat1f depth_;
-  cv::Mat1b hand_pixels_;  // union of the detectors' hand masks (SF_hand)
+  cv::Mat1b hand_pixels_;  // the wrist model's hand and object (the load-free hand)
   cv::Mat1b exclude_;      // the target's pixels (SF_body)
   cv::Mat1b exclude_grown_;
   cv::Mat grow_kernel_;
   cv::Mat hsv_;
   cv::Mat1b skin_pixels_;
-  cv::Mat1b skin_hand_;  // skin's hand mask off the wrist model's object face (SF_hand)
   std::vector<float> depths_;
   std::vector<ExcludedCylinder> cylinders_;
   struct ArmAxis3d {

@@ -19,3 +19,10 @@ handover_add_test(test_perception_causes SOURCES test_perception_causes.cpp
 # Below the Kinect's depth range: the held object's grasp centre followed in colour.
 handover_add_test(test_colour_sighting SOURCES test_colour_sighting.cpp
   LIBS perception_fixture handover_sim_link LABELS quick)
+# SF_hand's cue (000 §3D) by depth: one test per cause of the false safety_hand trips with
+# vision, synthetic geometry and rendered people of every skin tone, arm, glove, shirt, light.
+handover_add_test(test_fingers_in_grasp_area SOURCES test_fingers_in_grasp_area.cpp
+  LIBS perception_fixture handover_sim_link LABELS quick)
+# Debugging aid, not a test: SF_hand's cue over a set of scenario files (people, objects, light).
+add_executable(sfhand_sweep sfhand_sweep.cpp)
+target_link_libraries(sfhand_sweep PRIVATE perception_fixture handover_sim_link)

@@ -113,8 +113,9 @@ class ComparingPerception : public perception::Perception {
         for (int u = fg.area_px.x; u < fg.area_px.x + fg.area_px.width; ++u)
           true_hand +=
               labels_.at<unsigned char>(v, u) == static_cast<unsigned char>(sim::SceneLabel::Hand);
-      std::printf(" | fingers %d cover %.2f (true hand %.2f)", fg.fingers, fg.cover_fraction,
-                  static_cast<double>(true_hand) / std::max(1, fg.area_px.area()));
+      std::printf(" | fingers %d cover %.2f (true hand %.2f)%s %.3f", fg.fingers, fg.cover_fraction,
+                  static_cast<double>(true_hand) / std::max(1, fg.area_px.area()),
+                  p.fingers_in_grasp_area ? " reported" : " off-target", fg.offset_m);
       bad = bad || fg.fingers;
     }
     int body_label = -1;
@@ -143,7 +144,12 @@ class ComparingPerception : public perception::Perception {
       }
     }
     std::printf("\n");
-    if (bad && saved_ < 60 && !labels_.empty() && !frame.bgr.empty()) {
+    // REPLAY_SAVE_FROM=t: every frame from t s on is saved too.
+    const char* save_from = std::getenv("REPLAY_SAVE_FROM");
+    const bool save_all = save_from != nullptr && frame.stamp_s >= std::atof(save_from);
+    if (save_all && labels_.empty())
+      world_.renderLabels(frame.intrinsics, frame.T_world_camera, labels_);
+    if ((bad || save_all) && saved_ < 60 && !labels_.empty() && !frame.bgr.empty()) {
       ++saved_;
       cv::Mat img = frame.bgr.clone();
       if (const vision::WristDetection* w = inner_.wristDetection()) {
@@ -158,6 +164,17 @@ class ComparingPerception : public perception::Perception {
         const Eigen::Vector2d uv = frame.intrinsics.project(pc);
         cv::circle(img, cv::Point(int(uv.x()), int(uv.y())), 7, c, 2);
       };
+      // SF_hand's own view: below the top dimmed, in front of the face red.
+      const perception::FingersWorkspace& fw = inner_.fingersWorkspace();
+      for (int v = 0; fg.known && v < fw.window.height; ++v)
+        for (int u = 0; u < fw.window.width; ++u) {
+          const unsigned char c = fw.cls[static_cast<std::size_t>(v) * fw.window.width + u];
+          cv::Vec3b& px = img.at<cv::Vec3b>(fw.window.y + v, fw.window.x + u);
+          if (c == 2)
+            px = cv::Vec3b(0, 0, 255);
+          else if (c == 1)
+            px /= 2;
+        }
       if (fg.known)
         cv::rectangle(img, fg.area_px, cv::Scalar(0, 255, 0), 1);
       if (vision::hasTarget(p.packet.status))
@@ -171,7 +188,23 @@ class ComparingPerception : public perception::Perception {
       frame.depth_m.convertTo(d8, CV_8U, 255.0 / 3.0);
       cv::applyColorMap(d8, d8, cv::COLORMAP_JET);
       cv::hconcat(std::vector<cv::Mat>{img, lab, d8}, row);
-      cv::resize(row, row, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+      if (std::getenv("REPLAY_CROP") != nullptr) {  // 3x about the true object
+        const Eigen::Vector3d pc = frame.T_world_camera.inverse() * p_object;
+        const Eigen::Vector2d uv =
+            pc.z() > 0 ? frame.intrinsics.project(pc) : Eigen::Vector2d(320, 240);
+        const cv::Rect crop =
+            cv::Rect(static_cast<int>(uv.x()) - 70, static_cast<int>(uv.y()) - 70, 140, 140) &
+            cv::Rect(0, 0, img.cols, img.rows);
+        std::vector<cv::Mat> parts;
+        for (const cv::Mat& m : {frame.bgr, img, lab}) {
+          cv::Mat big;
+          cv::resize(m(crop), big, cv::Size(), 3.0, 3.0, cv::INTER_NEAREST);
+          parts.push_back(big);
+        }
+        cv::hconcat(parts, row);
+      } else {
+        cv::resize(row, row, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+      }
       char name[64];
       std::snprintf(name, sizeof name, "f%05d_%.2f.png", index_, frame.stamp_s);
       cv::imwrite((out_ / name).string(), row);

@@ -6,8 +6,9 @@
 //    mode's body is torso and head); a torso-wide surface as near still is.
 //  - gloved-giver: the skin-coloured wooden block is skin to colour, so the skin detector's
 //    hand mask covered the closing area (0.6 of it; the true hand 0.07): SF_hand's false
-//    alarm. Depth tells the object's face from fingers (they stand 1.6 cm in front of it);
-//    fingers across a skin-coloured block held with a glove are still flagged.
+//    alarm. Depth tells the object's face from fingers (they stand 1.6 cm in front of it):
+//    SF_hand now judges by depth alone (fingers_in_grasp_area.h); fingers across a
+//    skin-coloured block held with a glove are flagged.
 #include <QTest>
 #include <cmath>
 #include <string>
@@ -138,15 +139,32 @@ FingersViews fingersOnViews(test::VisionScene& scene) {
       r.goal = Goal::CarriedObject;
       r.p_world_expected = scene.palmCentre();
       p.reset();
+      // Found about the body tracker's palm, then seen again where the engine then expects
+      // its grasp point (TrackPhase: its last sighting): the cue is given about that point.
+      const Percept& found = p.perceive(r, view.frame);
+      if (found.p_camera_grasp_centre)
+        r.p_world_expected = view.frame.T_world_camera * *found.p_camera_grasp_centre;
+      view.frame.stamp_s += 1.0 / 30.0;
       const Percept& out_p = p.perceive(r, view.frame);
       const FingersInGraspArea& f = p.fingersCheck();
       if (!f.known)
         continue;
       ++out.known;
       out.flagged += out_p.fingers_in_grasp_area.value_or(false);
+      // The truth over the same pixels: the hand's share of the area's readings.
       const cv::Mat1b hand = view.maskOf(sim::SceneLabel::Hand);
-      const double true_cover =
-          static_cast<double>(cv::countNonZero(hand(f.area_px))) / f.area_px.area();
+      const FingersWorkspace& ws = p.fingersWorkspace();
+      int readings = 0, hand_readings = 0;
+      for (int v = f.area_px.y; v < f.area_px.y + f.area_px.height; ++v)
+        for (int u = f.area_px.x; u < f.area_px.x + f.area_px.width; ++u) {
+          const std::size_t i = static_cast<std::size_t>(v - ws.window.y) * ws.window.width +
+                                static_cast<std::size_t>(u - ws.window.x);
+          if (ws.range[i] == 0.f)
+            continue;
+          ++readings;
+          hand_readings += hand(v, u) != 0;
+        }
+      const double true_cover = readings > 0 ? static_cast<double>(hand_readings) / readings : 0.0;
       out.max_cover_error = std::max(out.max_cover_error, std::abs(f.cover_fraction - true_cover));
       qInfo("  d=%.2f dz=%.2f from %-5s cover %.2f, true hand %.2f", d, dz, p.source().c_str(),
             f.cover_fraction, true_cover);
@@ -175,11 +193,11 @@ void TestPerceptionCauses::fingersAcrossASkinColouredObjectAreFlagged() {
   test::VisionScene scene(o);
   const FingersViews v = fingersOnViews(scene);
   QVERIFY2(v.known >= 4, qPrintable(QString::number(v.known)));
-  // KNOWN SHORTFALL: at 0.45 m level with the object the wrist model takes the gloved fingers
-  // for the block's face (cover 0.14, true 0.66); colour cannot see them (glove). Every view
-  // from 0.50 m, and 0.45 m from 4 cm above, flags them (cover 0.25–0.50); the engine holds
-  // the cue for 1 s.
-  QVERIFY2(v.flagged >= v.known - 1, qPrintable(QString("%1/%2").arg(v.flagged).arg(v.known)));
+  // By depth, not colour: the gloved fingers stand in front of the block's face in every view
+  // (the wrist model's split took them for the block's face at 0.45 m, when SF_hand used its
+  // hand mask).
+  QCOMPARE(v.flagged, v.known);
+  QVERIFY2(v.max_cover_error < 0.12, qPrintable(QString::number(v.max_cover_error)));
 }
 
 QTEST_GUILESS_MAIN(TestPerceptionCauses)
