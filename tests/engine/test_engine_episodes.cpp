@@ -116,12 +116,6 @@ void TestEngineEpisodes::catalogue() {
         "%.1f %.1f %.1f, after it %.1f %.1f %.1f",
         1e3 * grasp.at_close.x(), 1e3 * grasp.at_close.y(), 1e3 * grasp.at_close.z(),
         1e3 * grasp.after_close.x(), 1e3 * grasp.after_close.y(), 1e3 * grasp.after_close.z());
-#ifdef HANDOVER_EPISODES_VISION
-  // Issue 18, open: since find looks from the body tracker's hand (dfb30b5, aaac46e), vision
-  // takes the gloved giver's fingers for fingers across the grasp area.
-  QEXPECT_FAIL("gloved-giver", "issue 18 (open): false SF_hand on the gloved giver in vision",
-               Abort);
-#endif
   QVERIFY2(r.matchesExpected(), describe(r).constData());
   QVERIFY2(r.max_human_contact_force_n <= kHumanForceLimitN, describe(r).constData());
   if (r.engine.success) {
@@ -129,14 +123,10 @@ void TestEngineEpisodes::catalogue() {
     // Truth: 2–10 mm (what the colour-only lines of sight leave of the arm model's drift over
     // the approach; the table picks' contact search puts one pad against the object, 8–9 mm
     // off centre until the fingers close). Vision adds the wrist model's grasp-point error:
-    // natural-giver 17 mm, dark-giver 48 mm (its point 4.8 cm low in the dark; the blocked
-    // approach's 1.6 cm raise is the engine's aim, so the error is measured against the raised
-    // centre). The median over the catalogue is checked in cleanupTestCase.
+    // before 7dc8c72 up to 50 mm (the pads went to the wrist model's grasp area centre, as
+    // low as it reaches); since the grasp point is taken below the top of what the hand holds,
+    // 2–8 mm. The median over the catalogue is checked in cleanupTestCase.
     const double bound = mode == int(runner::PerceptionMode::Vision) ? 0.05 : 0.015;
-#ifdef HANDOVER_EPISODES_VISION
-    QEXPECT_FAIL("dark-giver", "issue 18 (open): 50.05 mm in the dark against the 50 mm bound",
-                 Continue);
-#endif
     QVERIFY2(*r.final_error_m < bound, describe(r).constData());
     if (mode == int(runner::PerceptionMode::Truth))
       final_errors_m_.push_back(*r.final_error_m);
