@@ -361,7 +361,7 @@ void VisionPerception::excludeSkinArm(const CameraFrame& frame,
 }
 
 const vision::WristDetection& VisionPerception::detectWristArm(const CameraFrame& frame,
-                                                              bool& arm) {
+                                                               bool& arm) {
   const vision::WristDetection& w = wrist_.detect(frame);
   wrist_last_ = &w;
   // A candidate far from where the target is expected is something else (the torso taken for
@@ -509,8 +509,7 @@ std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(
   // The pads' centre grip_below_top_m below the top: the detector's point is the matched
   // face's centre, at mid-height on a side (or a label), on the top for a top.
   const double below_top_m = settings_.grip_below_top_m;
-  const double rise_m =
-      d.face == "top" ? -below_top_m : std::max(0.0, *height_m / 2 - below_top_m);
+  const double rise_m = d.face == "top" ? -below_top_m : std::max(0.0, *height_m / 2 - below_top_m);
   const Eigen::Matrix3d R_camera_world = frame.T_world_camera.linear().transpose();
   Eigen::Vector3d p = d.p_camera_centre + R_camera_world * Eigen::Vector3d(0.0, 0.0, rise_m);
   // A label's point is the cylinder's axis; the pads go in from its near side, which faces

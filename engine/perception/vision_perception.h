@@ -214,8 +214,8 @@ class VisionPerception : public Perception {
   // The own track (track_memory_s): the last accepted hand or carried-object target.
   std::optional<Eigen::Vector3d> p_world_track_;
   double track_stamp_s_ = 0.0;
-  std::string track_source_;                 // the detector that gave it
-  std::optional<Eigen::Vector3d> expected_;  // this frame's expected target (world)
+  std::string track_source_;                         // the detector that gave it
+  std::optional<Eigen::Vector3d> expected_;          // this frame's expected target (world)
   std::optional<Eigen::Vector3d> request_expected_;  // ...as the engine gave it (not the own track)
 
   // Surface confirmation: consecutive hits agreeing in the world.
