@@ -112,8 +112,40 @@ Vector6d resolveTwist(const ArmModel& model, const ArmData& data, ServoWorkspace
   ws.qd_null.noalias() = ws.null_projector * ws.xi;
   ws.qd_null = settings.limit_gain_1_s * ws.joint_weight_sqrt.cwiseProduct(ws.qd_null);
 
-  Vector6d qd = ws.qd_task + ws.qd_null;
+  return limitJointVelocity(model, ws, settings, q, qd_previous, ws.qd_task + ws.qd_null, dt_s);
+}
 
+Vector6d jointGoalVelocity(const ArmModel& model, const ArmData& data, ServoWorkspace& ws,
+                           const ServoSettings& settings, const Vector6d& q, const Vector6d& q_goal,
+                           const Vector6d& qd_previous, double dt_s) {
+  if (!(dt_s > 0.0)) {
+    return qd_previous;
+  }
+  // The proportional law of 004 Eq. 2 on the joint error itself (no J⁺): every joint reaches
+  // the goal together, on a straight line in joint space, which no singularity lies across
+  // for the inverse to slow. Scaled as a whole so the tcp moves no faster than a Cartesian
+  // move would (the same linear and angular caps, measured through J).
+  Vector6d qd = settings.gain_1_s * (q_goal - q);
+  const Twist twist = data.J_world_tcp * qd;
+  const double v = twist.head<3>().norm();
+  const double w = twist.tail<3>().norm();
+  double factor = 1.0;
+  if (v > settings.max_linear_speed_m_s) {
+    factor = std::min(factor, settings.max_linear_speed_m_s / v);
+  }
+  if (w > settings.max_angular_speed_rad_s) {
+    factor = std::min(factor, settings.max_angular_speed_rad_s / w);
+  }
+  ws.sigma_min = 0.0;
+  ws.damping = 0.0;
+  ws.qd_task = factor * qd;
+  ws.qd_null.setZero();
+  return limitJointVelocity(model, ws, settings, q, qd_previous, ws.qd_task, dt_s);
+}
+
+Vector6d limitJointVelocity(const ArmModel& model, ServoWorkspace& ws,
+                            const ServoSettings& settings, const Vector6d& q,
+                            const Vector6d& qd_previous, Vector6d qd, double dt_s) {
   // Joint speed limit, scaling the whole vector so the tcp keeps its direction.
   ws.speed_scale_applied = 1.0;
   for (int i = 0; i < kArmJoints; ++i) {

@@ -86,4 +86,19 @@ Vector6d resolveTwist(const ArmModel& model, const ArmData& data, ServoWorkspace
                       const ServoSettings& settings, const Vector6d& q, const Vector6d& qd_previous,
                       const Twist& twist_world_tcp, double dt_s);
 
+/// Joint speeds straight toward the joint goal q_goal (α·(q_goal − q), every joint arriving
+/// together), the whole vector scaled so the tcp (through `data`'s Jacobian) stays within the
+/// linear and angular caps of `settings`, then limited as resolveTwist's result is. For moves
+/// to a known configuration (the robot's home) whose Cartesian line would cross a singularity.
+Vector6d jointGoalVelocity(const ArmModel& model, const ArmData& data, ServoWorkspace& workspace,
+                           const ServoSettings& settings, const Vector6d& q, const Vector6d& q_goal,
+                           const Vector6d& qd_previous, double dt_s);
+
+/// resolveTwist's last steps on a wanted qd: the joint speed limits (whole vector), what still
+/// stops before a joint limit at the acceleration limit, and the change from qd_previous to
+/// the acceleration limit over dt_s (> 0).
+Vector6d limitJointVelocity(const ArmModel& model, ServoWorkspace& workspace,
+                            const ServoSettings& settings, const Vector6d& q,
+                            const Vector6d& qd_previous, Vector6d qd, double dt_s);
+
 }  // namespace handover::control

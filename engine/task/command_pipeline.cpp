@@ -1,6 +1,7 @@
 #include "engine/task/command_pipeline.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "engine/control/step_zones.h"
@@ -53,12 +54,22 @@ const safety::SafetyVerdict& CommandPipeline::execute(const PhaseCommand& cmd,
                                                       const TargetEstimator& estimator,
                                                       const Blackboard& board, const char* phase,
                                                       EpisodeRecord& record) {
-  Twist twist = wantedTwist(cmd, *in.arm);
+  // A joint-space move is resolved here, so that the tcp twist it makes is what safety judges.
+  std::optional<Vector6d> qd_joints;
+  Twist twist = Twist::Zero();
+  if (cmd.motion == PhaseCommand::Motion::Joints) {
+    qd_joints = jointMotion(cmd, in);
+    twist = in.arm->J_world_tcp * *qd_joints;
+  } else {
+    twist = wantedTwist(cmd, *in.arm);
+  }
   zeroForceLoop(cmd, in, board, phase, record, twist);
+  if (zero_force_.visualSuspended())
+    qd_joints.reset();  // the zero-force loop's yield (a tcp twist) drives instead
   // Safety sees exactly what is about to be commanded.
   tellSafety(cmd, in, estimator, board, twist);
   const safety::SafetyVerdict& verdict = supervisor_.evaluate(safety_in_);
-  send(cmd, in, twist, verdict);
+  send(cmd, in, twist, qd_joints, verdict);
   recordTelemetry(cmd, in, estimator, board, phase, verdict);
   return verdict;
 }
@@ -74,6 +85,15 @@ Twist CommandPipeline::wantedTwist(const PhaseCommand& cmd, const control::ArmDa
   if (cmd.motion == PhaseCommand::Motion::Twist)
     return cmd.twist_world;
   return Twist::Zero();
+}
+
+Vector6d CommandPipeline::jointMotion(const PhaseCommand& cmd, const PhaseInputs& in) {
+  control::ServoSettings servo = settings_.servo;
+  servo.max_linear_speed_m_s = std::min(servo.max_linear_speed_m_s, cmd.max_speed_m_s);
+  if (cmd.gain_1_s)
+    servo.gain_1_s = *cmd.gain_1_s;
+  return control::jointGoalVelocity(model_, *in.arm, servo_ws_, servo, in.state->q, cmd.q_goal,
+                                    qd_command_, in.dt_s);
 }
 
 void CommandPipeline::zeroForceLoop(const PhaseCommand& cmd, const PhaseInputs& in,
@@ -139,6 +159,7 @@ void CommandPipeline::tellSafety(const PhaseCommand& cmd, const PhaseInputs& in,
 }
 
 void CommandPipeline::send(const PhaseCommand& cmd, const PhaseInputs& in, const Twist& twist,
+                           const std::optional<Vector6d>& qd_joints,
                            const safety::SafetyVerdict& verdict) {
   if (cmd.gripper)
     guard_.gripper(*cmd.gripper, verdict);
@@ -156,8 +177,9 @@ void CommandPipeline::send(const PhaseCommand& cmd, const PhaseInputs& in, const
   }
   // Holding still is a zero twist through the same resolved-rate law (it damps what moves).
   const Twist wanted = cmd.motion == PhaseCommand::Motion::Hold ? Twist::Zero() : twist;
-  qd_command_ = control::resolveTwist(model_, *in.arm, servo_ws_, settings_.servo, in.state->q,
-                                      qd_command_, wanted, in.dt_s);
+  qd_command_ = qd_joints ? *qd_joints
+                          : control::resolveTwist(model_, *in.arm, servo_ws_, settings_.servo,
+                                                  in.state->q, qd_command_, wanted, in.dt_s);
   guard_.move(MotionCommand::jointVelocity(qd_command_), verdict);
 }
 
@@ -172,9 +194,10 @@ void CommandPipeline::recordTelemetry(const PhaseCommand& cmd, const PhaseInputs
   t.target_seen = target.seen;
   t.p_world_target = target.p_world;
   t.p_world_tcp = arm.T_world_tcp.translation();
-  t.p_world_goal = cmd.motion == PhaseCommand::Motion::Pose
-                       ? Eigen::Vector3d(cmd.T_world_goal.translation())
-                       : t.p_world_tcp;
+  t.p_world_goal =
+      cmd.motion == PhaseCommand::Motion::Pose || cmd.motion == PhaseCommand::Motion::Joints
+          ? Eigen::Vector3d(cmd.T_world_goal.translation())
+          : t.p_world_tcp;
   t.f_ext_world = in.f_ext_world;
   t.gripper_width_m = in.state->gripper_width_m;
   t.gripper_force_n = in.state->gripper_force_n;

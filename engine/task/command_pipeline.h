@@ -6,6 +6,7 @@
 // through; and the cycle's telemetry is written. No phase reaches the robot any other way.
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "engine/control/admittance.h"
 #include "engine/control/arm_model.h"
@@ -69,12 +70,15 @@ class CommandPipeline {
 
  private:
   Twist wantedTwist(const PhaseCommand& cmd, const control::ArmData& arm) const;
+  /// Motion::Joints: the joint speeds straight toward cmd.q_goal (the tcp's speed capped).
+  Vector6d jointMotion(const PhaseCommand& cmd, const PhaseInputs& in);
   void zeroForceLoop(const PhaseCommand& cmd, const PhaseInputs& in, const Blackboard& board,
                      const char* phase, EpisodeRecord& record, Twist& twist);
   void tellSafety(const PhaseCommand& cmd, const PhaseInputs& in, const TargetEstimator& estimator,
                   const Blackboard& board, const Twist& twist);
+  /// qd_joints: a joint-space move's joint speeds (twist is what they make of the tcp).
   void send(const PhaseCommand& cmd, const PhaseInputs& in, const Twist& twist,
-            const safety::SafetyVerdict& verdict);
+            const std::optional<Vector6d>& qd_joints, const safety::SafetyVerdict& verdict);
   void recordTelemetry(const PhaseCommand& cmd, const PhaseInputs& in,
                        const TargetEstimator& estimator, const Blackboard& board, const char* phase,
                        const safety::SafetyVerdict& verdict);

@@ -56,6 +56,7 @@ void Engine::start(const TaskSpec& task, double now_s) {
   link_.readState(state_);
   computeTcpJacobian(model_, arm_, state_.q);
   board_.T_world_home = arm_.T_world_tcp;
+  board_.q_home = state_.q;
   // The gripper's own weight is on the sensor: tare at rest, as with a real sensor.
   force_.tare(state_.wrench_sensor, arm_.T_world_sensor.linear());
   if (task.kind == TaskKind::ToHuman)

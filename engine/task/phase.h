@@ -50,6 +50,8 @@ struct TargetView {
 /// What the robot holds and where things are, shared by the phases of one episode.
 struct Blackboard {
   Eigen::Isometry3d T_world_home = Eigen::Isometry3d::Identity();
+  /// The joints the episode started at (the robot's home): T_world_home by the engine's model.
+  Vector6d q_home = Vector6d::Zero();
   Eigen::Vector3d p_world_grasp = Eigen::Vector3d::Zero();  ///< Frozen for the blind approach.
   Eigen::Vector3d p_world_object_pick = Eigen::Vector3d::Zero();
   double pick_yaw_rad = 0.0;
@@ -81,13 +83,16 @@ struct PhaseInputs {
 
 /// What a phase asks for this cycle. Motion defaults to holding still.
 struct PhaseCommand {
-  enum class Motion { Hold, Twist, Pose };
+  /// Joints: straight in joint space to q_goal (T_world_goal is where that puts the tcp), the
+  /// tcp's speed capped as for Pose.
+  enum class Motion { Hold, Twist, Pose, Joints };
   Motion motion = Motion::Hold;
   Twist twist_world = Twist::Zero();
   Eigen::Isometry3d T_world_goal = Eigen::Isometry3d::Identity();
-  double max_speed_m_s = 0.25;  ///< For Pose: the linear speed cap.
-  /// For Pose: the proportional gain α of 004 Eq. 2 if not the servo's default (the final
-  /// approach wants a stiffer one so it does not creep the last millimetres).
+  Vector6d q_goal = Vector6d::Zero();
+  double max_speed_m_s = 0.25;  ///< For Pose and Joints: the tcp's linear speed cap.
+  /// For Pose and Joints: the proportional gain α of 004 Eq. 2 if not the servo's default (the
+  /// final approach wants a stiffer one so it does not creep the last millimetres).
   std::optional<double> gain_1_s;
   std::optional<GripperCommand> gripper;
   perception::Request perception;

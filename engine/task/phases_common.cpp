@@ -357,6 +357,22 @@ PhaseResult MovePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phase
                                                                        : PhaseResult::running();
 }
 
+// --- HomePhase ---------------------------------------------------------------------------
+
+PhaseResult HomePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
+  const MoveSettings& s = ctx.settings.move;
+  out.motion = PhaseCommand::Motion::Joints;
+  out.q_goal = ctx.board.q_home;
+  out.T_world_goal = ctx.board.T_world_home;
+  out.max_speed_m_s = ctx.settings.*speed_;
+  out.gain_1_s = s.gain_1_s;
+  out.retreat = retreat_;
+  out.near_human = near_human_;
+  return reached(in.arm->T_world_tcp, ctx.board.T_world_home, s.arrive_m, s.arrive_rad)
+             ? PhaseResult::success()
+             : PhaseResult::running();
+}
+
 // --- ReleasePhase ---------------------------------------------------------------------------
 
 PhaseResult ReleasePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {

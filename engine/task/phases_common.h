@@ -195,6 +195,34 @@ class MovePhase : public Phase {
   Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
 };
 
+/// Back to the joints the episode started at (Blackboard::q_home), straight in joint space at
+/// a Cartesian move's tcp speed cap, done when the tcp is at home. A Cartesian line home can
+/// cross the wrist singularity (J5 = 0) from the poses a handover leaves the wrist in — turned
+/// toward a left hand or a hand held aside, J4 wound toward its limit — and the damped inverse
+/// then crawls there for tens of seconds (population 2026: 22 to-human draws timed out at home
+/// after the person had the object). Going home in joints also unwinds the wrist for the next
+/// episode instead of leaving it flipped.
+class HomePhase : public Phase {
+ public:
+  /// speed: the EngineSettings field that caps the tcp's speed; kRetreat / kNearHuman as for
+  /// MovePhase.
+  HomePhase(const char* announcement, double EngineSettings::*speed, int flags = MovePhase::kNone)
+      : announcement_(announcement),
+        speed_(speed),
+        retreat_(flags & MovePhase::kRetreat),
+        near_human_(flags & MovePhase::kNearHuman) {}
+  const char* name() const override { return "home"; }
+  const char* announcement() const override { return announcement_; }
+  double timeout_s(const PhaseTimeouts& t) const override { return t.home_s; }
+  PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
+
+ private:
+  const char* announcement_;
+  double EngineSettings::*speed_;
+  bool retreat_;
+  bool near_human_;
+};
+
 /// Opens the gripper and waits for the fingers to clear.
 class ReleasePhase : public Phase {
  public:

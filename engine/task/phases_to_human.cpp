@@ -562,9 +562,8 @@ PhaseList toHumanPhases() {
   phases.add<ReleasePhase>(nullptr, true);
   phases.add<MovePhase>("back-off", nullptr, &backOff, &EngineSettings::leave_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);
-  phases.add<MovePhase>("home", announce::kGoingHome, &homePose,
-                        &EngineSettings::transport_speed_m_s, MovePhase::kNone,
-                        &PhaseTimeouts::home_s);
+  // In joints: the Cartesian line home from a wrist turned toward the hand crosses J5 = 0.
+  phases.add<HomePhase>(announce::kGoingHome, &EngineSettings::transport_speed_m_s);
   phases.check();
   return phases;
 }

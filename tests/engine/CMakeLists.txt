@@ -23,3 +23,5 @@ handover_add_test(test_target_estimator SOURCES test_target_estimator.cpp
   LIBS handover_task LABELS quick)
 handover_add_test(test_find_phases SOURCES test_find_phases.cpp
   LIBS handover_task LABELS quick)
+handover_add_test(test_home_move SOURCES test_home_move.cpp
+  LIBS handover_task LABELS quick)
