@@ -63,6 +63,20 @@ CheckedSettings checkSettings(const SafetySettings& wanted) {
                s.body_limit_from_camera_m, kMinBodyLimitM, kKinectMinDepthM));
     s.body_limit_from_camera_m = kMinBodyLimitM;
   }
+  // Zero is valid (any approach at all trips); a fast one would let the robot drive into a
+  // body slowly: at most 5 cm/s (a stop from it covers ~5 mm, inside the limit's 2 cm margin).
+  if (!std::isfinite(s.body_closing_speed_m_s) || s.body_closing_speed_m_s < 0.0) {
+    notes.push_back(format("body_closing_speed_m_s %g m/s is not a speed: using the default %g m/s",
+                           s.body_closing_speed_m_s, defaults.body_closing_speed_m_s));
+    s.body_closing_speed_m_s = defaults.body_closing_speed_m_s;
+  }
+  if (s.body_closing_speed_m_s > kMaxBodyClosingSpeedMS) {
+    notes.push_back(
+        format("body_closing_speed_m_s %g m/s clamped to %g m/s (a slower approach "
+               "onto a body must still trip)",
+               s.body_closing_speed_m_s, kMaxBodyClosingSpeedMS));
+    s.body_closing_speed_m_s = kMaxBodyClosingSpeedMS;
+  }
   positiveAtMost(s.body_limit_from_base_m, defaults.body_limit_from_base_m, 3.0,
                  "body_limit_from_base_m", "m", sane, notes);
   // Zero is a valid radius (no zone). Wider than 0.30 m would hide the torso behind the hand.

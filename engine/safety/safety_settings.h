@@ -20,6 +20,10 @@ inline constexpr double kMinBodyLimitM = kKinectMinDepthM + 0.02;
 /// simulated person) and blind SF_body exactly where it matters.
 inline constexpr double kMaxHandoverZoneRadiusM = 0.30;
 
+/// The fastest approach onto a body point inside the camera limit that may go on without a
+/// trip (SafetySettings::body_closing_speed_m_s can be set no higher).
+inline constexpr double kMaxBodyClosingSpeedMS = 0.05;
+
 struct SafetySettings {
   // --- SF_body (000 §3D: "the safety of the whole human body depending on the depth map").
   /// Away from the human (`near_human` false: tracking at the standoff, carrying, going home),
@@ -30,6 +34,16 @@ struct SafetySettings {
   /// Not used while `near_human`: at the grasp of a natural handover the simulated person's
   /// shoulder is 0.41 m from the camera (test_safety_geometry), inside any observable limit.
   double body_limit_from_camera_m = 0.50;
+  /// The camera limit guards the body against the robot coming at it: it trips only while the
+  /// commanded tcp velocity closes on the body point faster than this. ISO/TS 15066 §5.5.4.2.3's
+  /// protective separation distance grows with the robot's speed toward the person (its S_r);
+  /// a robot holding still near a body, or moving away from it, does not run into it — a body
+  /// that comes in by itself is the workspace keep-out's (body_limit_from_base_m). Moving away
+  /// from a close person is common: the home moves after a handover, the table view from home
+  /// when the person stands near (population 2026, truth: 27 of 34 safety_body outcomes tripped
+  /// here while the robot moved away from the torso). 5 mm/s (ours): in the ~0.1 s a stop takes
+  /// the robot covers 0.5 mm of the 2 cm between the lowest limit and the Kinect's blind zone.
+  double body_closing_speed_m_s = 0.005;
   /// Always: a body point closer than this to the robot base's vertical axis (world z through
   /// the origin) is inside the robot's workspace — the keep-out cylinder of a safety-rated
   /// zone (ISO 10218-2), seen by the depth map instead of a light curtain. Measured in the

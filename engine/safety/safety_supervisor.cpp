@@ -147,9 +147,13 @@ Trip SafetySupervisor::firstFailure(const SafetyInputs& in, double body_distance
         verdict_.body_base_distance_m, s.body_limit_from_base_m);
     return Trip::Body;
   }
-  if (!in.near_human && body_distance_m < s.body_limit_from_camera_m) {
-    say("body point %.3f m from the camera < %.3f m (SF_body)", body_distance_m,
-        s.body_limit_from_camera_m);
+  // The camera limit only while the robot closes on the body (SafetySettings::
+  // body_closing_speed_m_s): holding still or moving away, it does not run into it.
+  if (!in.near_human && body_distance_m < s.body_limit_from_camera_m &&
+      !(verdict_.body_closing_speed_m_s <= s.body_closing_speed_m_s)) {
+    say("body point %.3f m from the camera < %.3f m, the robot closing on it at %.3f m/s "
+        "(SF_body)",
+        body_distance_m, s.body_limit_from_camera_m, verdict_.body_closing_speed_m_s);
     return Trip::Body;
   }
 
@@ -207,6 +211,7 @@ const SafetyVerdict& SafetySupervisor::evaluate(const SafetyInputs& in) {
                                                         : s.force_limit_free_n;
   double body_distance_m = kInf;
   double body_base_distance_m = kInf;
+  double body_closing_speed_m_s = 0.0;
   bool body_invalid = false;
   if (in.p_world_nearest_body) {
     const Eigen::Vector3d& p_body = *in.p_world_nearest_body;
@@ -220,11 +225,19 @@ const SafetyVerdict& SafetySupervisor::evaluate(const SafetyInputs& in) {
       if (!in_zone) {
         body_distance_m = (p_body - in.p_world_camera).norm();
         body_base_distance_m = p_body.head<2>().norm();  // world origin = robot base
+        // How fast the commanded motion closes on the point (NaN for a non-finite command:
+        // not known to be away, so it counts as closing).
+        if (body_distance_m > 1e-9)
+          body_closing_speed_m_s =
+              finite(in.v_world_tcp_commanded)
+                  ? in.v_world_tcp_commanded.dot((p_body - in.p_world_camera) / body_distance_m)
+                  : std::numeric_limits<double>::quiet_NaN();
       }
     }
   }
   verdict_.body_distance_m = body_distance_m;
   verdict_.body_base_distance_m = body_base_distance_m;
+  verdict_.body_closing_speed_m_s = body_closing_speed_m_s;
 
   if (verdict_.trip == Trip::None) {
     const Trip trip = firstFailure(in, body_distance_m, body_invalid);

@@ -36,6 +36,9 @@ struct SafetyVerdict {
   double body_distance_m = 0.0;
   /// That point's horizontal distance from the robot base's axis; +inf when none.
   double body_base_distance_m = 0.0;
+  /// How fast the commanded tcp velocity closes on that point (m/s, negative: away); 0 when
+  /// none is in view, NaN for a non-finite command.
+  double body_closing_speed_m_s = 0.0;
   double force_n = 0.0;        ///< |tared tool force|.
   double force_limit_n = 0.0;  ///< The SF_force limit that applied to this cycle's motion.
   bool moving_toward_human = false;

@@ -175,8 +175,10 @@ PhaseList fromHumanPhases() {
   phases.add<PutDownPhase>();
   phases.add<ReleasePhase>(nullptr, false);
   phases.add<MovePhase>("clear", nullptr, &upFromPlace, &EngineSettings::leave_speed_m_s);
+  // Home faces the person, as the raise from it: the move ends in front of the human, where a
+  // person standing near is within the camera limit (population 2026: 11 draws tripped here).
   phases.add<MovePhase>("home", announce::kGoingHome, &homePose,
-                        &EngineSettings::transport_speed_m_s, MovePhase::kNone,
+                        &EngineSettings::transport_speed_m_s, MovePhase::kNearHuman,
                         &PhaseTimeouts::home_s);
   phases.check();
   return phases;

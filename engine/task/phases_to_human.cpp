@@ -563,7 +563,10 @@ PhaseList toHumanPhases() {
   phases.add<MovePhase>("back-off", nullptr, &backOff, &EngineSettings::leave_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);
   // In joints: the Cartesian line home from a wrist turned toward the hand crosses J5 = 0.
-  phases.add<HomePhase>(announce::kGoingHome, &EngineSettings::transport_speed_m_s);
+  // Home faces the person, as the raise from it: the move ends in front of the human, where a
+  // person standing near is within the camera limit (population 2026: 11 draws tripped here).
+  phases.add<HomePhase>(announce::kGoingHome, &EngineSettings::transport_speed_m_s,
+                        MovePhase::kNearHuman);
   phases.check();
   return phases;
 }

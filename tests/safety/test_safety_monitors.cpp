@@ -64,6 +64,7 @@ class TestSafetyMonitors : public QObject {
   void healthyCycleRunsAtFullSpeed();
   void nothingMovesBeforeTheFirstEvaluation();
   void bodyTripsExactlyAtItsLimit();
+  void bodyNearTheCameraTripsOnlyWhileTheRobotClosesOnIt();
   void bodyInsideTheWorkspaceTripsAlways();
   void handoverZoneExcludesTheHandOnlyNearTheHuman();
   void forceTripsExactlyAtEachLimit();
@@ -124,6 +125,7 @@ void TestSafetyMonitors::bodyTripsExactlyAtItsLimit() {
     SafetyInputs in = base;
     in.near_human = near_human;
     in.p_world_target = Eigen::Vector3d(5.0, 5.0, 5.0);  // zone far away: it must not matter
+    in.v_world_tcp_commanded = 0.1 * dir;                // the robot moves toward the body
     in.p_world_nearest_body = in.p_world_camera + (limit + kEps) * dir;
     QVERIFY(in.p_world_nearest_body->head<2>().norm() > s.body_limit_from_base_m);
     QCOMPARE(a.sup.evaluate(in).trip, Trip::None);
@@ -136,6 +138,51 @@ void TestSafetyMonitors::bodyTripsExactlyAtItsLimit() {
       QCOMPARE(v.speed_scale, 0.0);
     }
   }
+}
+
+void TestSafetyMonitors::bodyNearTheCameraTripsOnlyWhileTheRobotClosesOnIt() {
+  // Population 2026 (truth): the home move after a handover and the move from home to the table
+  // view pass a person standing near at 0.41 m from the camera while moving away from them;
+  // SF_body tripped on 27 such draws. A robot holding still or going away does not run into a
+  // body; coming at it, however slowly beyond body_closing_speed_m_s, it trips.
+  const SafetySettings s;
+  const SafetyInputs base = healthyInputs(0.01);
+  const Eigen::Vector3d dir =
+      Eigen::Vector3d(base.p_world_camera.x(), base.p_world_camera.y(), 0.0).normalized();
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(dir);
+  struct Case {
+    Eigen::Vector3d v;
+    bool trips;
+  };
+  const double vc = s.body_closing_speed_m_s;
+  const Case cases[] = {
+      {Eigen::Vector3d::Zero(), false},                 // holding still
+      {-0.2 * dir, false},                              // going away
+      {0.2 * across - 0.01 * dir, false},               // past it, and a little away
+      {(vc - 1e-4) * dir + 0.2 * across, false},        // past it, hardly closing
+      {(vc + 1e-4) * dir, true},                        // closing, slowly
+      {0.2 * dir, true},                                // coming at it
+      {Eigen::Vector3d::Constant(std::nan("")), true},  // not known: counts as closing
+  };
+  for (const Case& c : cases) {
+    Armed a;
+    SafetyInputs in = base;
+    in.p_world_target = Eigen::Vector3d(5.0, 5.0, 5.0);
+    in.p_world_nearest_body = in.p_world_camera + (s.body_limit_from_camera_m - 0.01) * dir;
+    QVERIFY(in.p_world_nearest_body->head<2>().norm() > s.body_limit_from_base_m);
+    in.v_world_tcp_commanded = c.v;
+    const SafetyVerdict& v = a.sup.evaluate(in);
+    QCOMPARE(v.trip, c.trips ? Trip::Body : Trip::None);
+    if (c.trips) {
+      QVERIFY2(contains(v.reason, "closing on it"), v.reason.c_str());
+    }
+  }
+  // The setting cannot switch the check off.
+  SafetySettings wanted;
+  wanted.body_closing_speed_m_s = 1.0;
+  QCOMPARE(checkSettings(wanted).settings.body_closing_speed_m_s, kMaxBodyClosingSpeedMS);
+  wanted.body_closing_speed_m_s = -1.0;
+  QCOMPARE(checkSettings(wanted).settings.body_closing_speed_m_s, vc);
 }
 
 void TestSafetyMonitors::bodyInsideTheWorkspaceTripsAlways() {
