@@ -1,6 +1,7 @@
 #include "engine/task/command_pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -41,6 +42,7 @@ CommandPipeline::CommandPipeline(RobotLink& link, const control::ArmModel& model
 void CommandPipeline::reset() {
   supervisor_.reset();
   qd_command_.setZero();
+  applied_scale_ = 0.0;
 }
 
 void CommandPipeline::observe(bool answered, const RobotState& state) {
@@ -173,6 +175,7 @@ void CommandPipeline::send(const PhaseCommand& cmd, const PhaseInputs& in, const
       guard_.stop();
     }
     qd_command_.setZero();
+    applied_scale_ = 0.0;
     return;
   }
   // Holding still is a zero twist through the same resolved-rate law (it damps what moves).
@@ -180,7 +183,19 @@ void CommandPipeline::send(const PhaseCommand& cmd, const PhaseInputs& in, const
   qd_command_ = qd_joints ? *qd_joints
                           : control::resolveTwist(model_, *in.arm, servo_ws_, settings_.servo,
                                                   in.state->q, qd_command_, wanted, in.dt_s);
-  guard_.move(MotionCommand::jointVelocity(qd_command_), verdict);
+  // The guard scales what it sends by the verdict's speed scale, after the resolved-rate law's
+  // acceleration limit. A scale that drops slows the robot at once (ISO/TS 15066 §5.5.4); one
+  // that rises — a body point entering the handover zone, where the supervisor no longer counts
+  // it (0.25 → 1 in one cycle) — would step the speed by the ratio, and the wrist sensor reads
+  // the tool's inertia as a push into the palm: 003 §IV-C's 5 N close trigger fired 5–36 cm
+  // short of the grasp (EngineSettings::speed_scale_rise_per_s). So the scale passed on rises
+  // at that rate, and never exceeds the verdict's.
+  const double verdict_scale =
+      std::isfinite(verdict.speed_scale) ? std::clamp(verdict.speed_scale, 0.0, 1.0) : 0.0;
+  applied_scale_ =
+      std::min(verdict_scale, applied_scale_ + settings_.speed_scale_rise_per_s * in.dt_s);
+  const double ratio = verdict_scale > 0.0 ? applied_scale_ / verdict_scale : 0.0;
+  guard_.move(MotionCommand::jointVelocity(qd_command_ * ratio), verdict);
 }
 
 void CommandPipeline::recordTelemetry(const PhaseCommand& cmd, const PhaseInputs& in,

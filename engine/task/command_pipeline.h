@@ -93,6 +93,8 @@ class CommandPipeline {
   control::ZeroForcePriority zero_force_;
   safety::SafetyInputs safety_in_;
   Vector6d qd_command_ = Vector6d::Zero();
+  /// The speed scale passed on to the guard: the verdict's, its rises rate-limited.
+  double applied_scale_ = 0.0;
   EngineTelemetry telemetry_;
 };
 

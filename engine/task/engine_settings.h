@@ -327,6 +327,13 @@ struct EngineSettings {
   /// costs ~0.2 s at the approach gain; the stationary trigger often closes first, at ~0.9 mm).
   double arrive_tolerance_m = 0.0005;
   double transport_speed_m_s = 0.25;  ///< Carrying, away from the human.
+  /// The safety verdict's speed scale, as the pipeline passes it on, rises at most this fast
+  /// (per second; a drop applies at once). The tool's inertia on the wrist sensor is m·a: a
+  /// scale stepping 0.25 → 1 under the 0.10 m/s approach read 5.1–6.9 N (1 kg tool), over 003
+  /// §IV-C's 5 N close trigger. Ours: 2/s ramps the full range in 0.5 s; at the fastest speed
+  /// it scales (transport, 0.25 m/s) that is 0.5 m/s², 0.5 N, under the 1 N contact thresholds
+  /// of the guarded descents. Measured, population 2026 (truth): see the commit.
+  double speed_scale_rise_per_s = 2.0;
   /// Moving off a contact (ours): the object up off the table or out of the giver's hand
   /// (lift), up from the place (clear), back from the palm (back-off).
   double leave_speed_m_s = 0.15;

@@ -5,6 +5,8 @@ handover_add_test(test_engine_core SOURCES test_engine_core.cpp
   LIBS handover_episode LABELS quick)
 handover_add_test(test_zero_force_loop SOURCES test_zero_force_loop.cpp
   LIBS handover_episode LABELS quick)
+handover_add_test(test_speed_scale_rise SOURCES test_speed_scale_rise.cpp
+  LIBS handover_episode LABELS quick)
 handover_add_test(test_truth_perception SOURCES test_truth_perception.cpp
   LIBS handover_episode LABELS quick)
 handover_add_test(test_engine_episodes SOURCES test_engine_episodes.cpp
