@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/control/admittance.h"
+#include "engine/control/close_trigger.h"
 #include "engine/control/guarded_descent.h"
 #include "engine/task/announcements.h"
 #include "engine/task/phases.h"
@@ -44,7 +45,10 @@ Eigen::Vector3d trackOffset(const PhaseContext& ctx, const PhaseInputs& in) {
 /// with a stiff robot a still, holding hand and an open one feel the same, so it must ask.
 class WaitReleasePhase : public Phase {
  public:
+  /// track_phase: where to go back when the object slipped out of the fingers.
+  explicit WaitReleasePhase(PhaseRef track_phase) : track_phase_(track_phase) {}
   const char* name() const override { return "wait-release"; }
+  std::optional<PhaseRef> retryTarget() const override { return track_phase_; }
   const char* announcement() const override { return announce::kHaveItLetGo; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.interact_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs&) override {
@@ -59,6 +63,16 @@ class WaitReleasePhase : public Phase {
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
     out.near_human = true;
     out.expect_contact = true;  // the human pushes and pulls on purpose here
+    // The fingers closed all the way: the object slipped out of them (a grasp on the front of
+    // a round object squeezes it out as the probe pulls, while the giver still holds it). 003
+    // §IV-C: a fist is a failed handoff — look again and grasp it anew, rather than probe with
+    // an empty gripper until the phase times out (pop-2026-307, -387, -451: the tcp drifted
+    // back 0.7–1 m toward the robot, the object still in the giver's hand).
+    if (control::graspOutcome(in.state->gripper_width_m, 0.0, 0.0) == control::GraspOutcome::Fist) {
+      ctx.board.holding = false;
+      ctx.board.human_holds_too = false;
+      return PhaseResult::retry(track_phase_, "the object slipped out of the fingers");
+    }
     const Eigen::Vector3d toward_robot = -ctx.board.T_world_home.linear().col(2);
     const Eigen::Vector3d f = in.f_ext_world.head<3>();
     // The object's weight comes onto the gripper as the human lets go: the robot must not sink
@@ -94,6 +108,7 @@ class WaitReleasePhase : public Phase {
   }
 
  private:
+  PhaseRef track_phase_;
   control::Admittance admittance_;
   double free_travel_m_ = 0.0;
 };
@@ -167,7 +182,7 @@ PhaseList fromHumanPhases() {
                              perception::Goal::CarriedObject, &trackOffset, find);
   phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false, track);
   phases.add<ClosePhase>(true, perception::Goal::CarriedObject, track);
-  phases.add<WaitReleasePhase>();
+  phases.add<WaitReleasePhase>(track);
   phases.add<MovePhase>("lift", nullptr, &liftBack, &EngineSettings::leave_speed_m_s,
                         MovePhase::kRetreat | MovePhase::kNearHuman);
   phases.add<MovePhase>("carry", announce::kPuttingItAway, &overPlace,

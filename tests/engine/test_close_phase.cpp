@@ -23,12 +23,13 @@ struct Fixture {
     task.object.size_m = Eigen::Vector3d(0.05, 0.05, 0.05);  // the red cube
     phases = kind == task::TaskKind::FromHuman ? task::fromHumanPhases() : task::toHumanPhases();
   }
-  task::Phase& close() {
+  task::Phase& phase(const char* name) {
     for (std::size_t i = 0; i < phases.size(); ++i)
-      if (std::string("close") == phases[i].name())
+      if (std::string(name) == phases[i].name())
         return phases[i];
-    qFatal("no close phase");
+    qFatal("no %s phase", name);
   }
+  task::Phase& close() { return phase("close"); }
   task::PhaseInputs inputs(double in_phase_s) {
     task::PhaseInputs in;
     in.now_s = 10.0 + in_phase_s;
@@ -104,6 +105,42 @@ class TestClosePhase : public QObject {
     QVERIFY(!f.board.holding);
     QCOMPARE(cmd.gripper->width_m, f.settings.open_width_m);
     QCOMPARE(f.board.grasp_raise_m, f.settings.blocked_grasp_raise_m);
+  }
+
+  /// From-human's wait-release with the object slipped out of the pads (they closed to a
+  /// fist while the giver still held it): back to tracking, nothing held (before: the empty
+  /// gripper probed on until the phase timed out, pop-2026-307/-387/-451). With the object
+  /// still between the pads it goes on waiting.
+  void anObjectSlippedOutOfTheFingersIsGraspedAnew_data() {
+    QTest::addColumn<double>("width_m");
+    QTest::addColumn<bool>("retries");
+    QTest::newRow("fist") << 0.0 << true;
+    QTest::newRow("on the 5 cm cube") << 0.049 << false;
+  }
+  void anObjectSlippedOutOfTheFingersIsGraspedAnew() {
+    QFETCH(double, width_m);
+    QFETCH(bool, retries);
+    Fixture f(task::TaskKind::FromHuman);
+    f.board.holding = true;
+    f.board.human_holds_too = true;
+    task::Phase& wait = f.phase("wait-release");
+    wait.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = width_m;
+    f.state.gripper_force_n = width_m > 0.0 ? f.settings.grip_force_n : 0.0;
+    task::PhaseResult r;
+    for (int i = 0; i < 50 && r.status == task::PhaseResult::Status::Running; ++i) {
+      task::PhaseCommand cmd;
+      r = wait.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
+    }
+    if (!retries) {
+      QCOMPARE(int(r.status), int(task::PhaseResult::Status::Running));
+      QVERIFY(f.board.holding);
+      return;
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Retry));
+    QVERIFY(r.retry_to.has_value());
+    QCOMPARE(QString(f.phases[r.retry_to->index].name()), QString("track-object"));
+    QVERIFY(!f.board.holding);
   }
 
   /// On the table (to-human's close has no retry) the same stop fails without holding.

@@ -127,8 +127,8 @@ class TestPhaseRunner : public QObject {
       }
       flow.check();  // throws on a target that is not earlier
     }
-    // track-hand, over-palm; track-object, approach, close.
-    QCOMPARE(retries, 5);
+    // track-hand, over-palm; track-object, approach, close, wait-release.
+    QCOMPARE(retries, 6);
   }
 
   void aRetryToALaterPhaseIsRefusedWhenTheFlowIsBuilt() {
