@@ -168,11 +168,10 @@ class TestHomeMove : public QObject {
     QFETCH(Vector6d, q_start_deg);
     const HomeRun r = runHome(q_start_deg);
     const task::EngineSettings settings;
-          r.max_tcp_speed_m_s, r.max_joint_error_rad / kDeg);
-          QVERIFY2(r.arrived, "home not reached within its timeout");
-          QVERIFY2(r.max_joint_error_rad < 2.0 * kDeg, "at the home pose but not at home's joints");
-          QVERIFY(r.max_tcp_speed_m_s <= settings.transport_speed_m_s * 1.02);
-          QCOMPARE(r.stops, 0);
+    QVERIFY2(r.arrived, "home not reached within its timeout");
+    QVERIFY2(r.max_joint_error_rad < 2.0 * kDeg, "at the home pose but not at home's joints");
+    QVERIFY(r.max_tcp_speed_m_s <= settings.transport_speed_m_s * 1.02);
+    QCOMPARE(r.stops, 0);
   }
 };
 
