@@ -186,9 +186,45 @@ void HumanBody::startHolding(SimObject& object, const HumanIntent& intent) {
   attach(object);
 }
 
+namespace {
+
+/// The deepest overlap of one body with another (Bullet's pair test, which also runs between
+/// bodies whose collisions are switched off) and the direction that takes the other out of it.
+struct OverlapCallback : btCollisionWorld::ContactResultCallback {
+  explicit OverlapCallback(const btCollisionObject* body) : body_(body) {}
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    const double depth = -cp.getDistance();
+    if (depth > depth_m) {
+      depth_m = depth;
+      // The normal on the second body points from it toward the first.
+      const Eigen::Vector3d n = toEigen(cp.m_normalWorldOnB);
+      out_of_body = w0->getCollisionObject() == body_ ? Eigen::Vector3d(-n) : n;
+    }
+    return 0;
+  }
+  const btCollisionObject* body_;
+  double depth_m = 0.0;
+  Eigen::Vector3d out_of_body = Eigen::Vector3d::Zero();
+};
+
+}  // namespace
+
 void HumanBody::attach(SimObject& object) {
   held_ = &object;
-  const Eigen::Isometry3d T_object_palm = object.T_world_object().inverse() * palm_->T_world_body();
+  // A hand closing on an object it touches holds it where it touches it, not inside the palm.
+  // A re-grip (after the grip gave way: the object knocked against the torso as the hand goes
+  // behind the back) finds them overlapping by the millimetres the object was pushed into the
+  // soft palm; held at that overlap, with collisions off between them, the next break re-grips
+  // deeper (1.7, 3.8, 5.8 … 19 mm), and the moment the hand lets go the skin springs back in one
+  // step: 40–50 N on the palm, charged to the robot if it grips the object then (population
+  // 2026: pop-2026-166, 252, 258, all `hidden`). So the grip is fixed with the object out of it.
+  Eigen::Isometry3d T_world_object_held = object.T_world_object();
+  OverlapCallback overlap(&palm_->bt());
+  world_.contactPairTest(&palm_->bt(), &object.body().bt(), overlap);
+  if (overlap.depth_m > 0.0)
+    T_world_object_held.translation() += overlap.out_of_body * overlap.depth_m;
+  const Eigen::Isometry3d T_object_palm = T_world_object_held.inverse() * palm_->T_world_body();
   grip_ = std::make_unique<btFixedConstraint>(
       palm_->bt(), object.body().bt(), btTransform::getIdentity(), toBtTransform(T_object_palm));
   // Bullet compares per-row impulses with this; rows are solved once per fixed step.

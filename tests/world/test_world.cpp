@@ -1,11 +1,13 @@
 // The assembled world against its own ground truth: forces a person would feel, what the
 // cameras see, the human's reactions to the robot, and determinism.
 #include <QJsonArray>
+#include <QTemporaryDir>
 #include <QTest>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
 #include "sim/render/textures.h"
+#include "sim/scenario/population.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/ground_truth.h"
 #include "sim/world/scene_layout.h"
@@ -57,6 +59,7 @@ class TestWorld : public QObject {
   void faceIsDetectedAtHandoverDistances();
   void giverLetsGoAfterTheRobotGrips();
   void neverReleasingGiverKeepsHolding();
+  void regripHoldsTheObjectOutOfThePalm();
   void sameSeedGivesIdenticalTrajectories();
   void unknownObjectIsNamedInTheError();
   void darknessKeepsDepth();
@@ -211,6 +214,49 @@ void TestWorld::neverReleasingGiverKeepsHolding() {
   }
   QVERIFY(gripped_at > 0.0);
   QVERIFY(world.human().held() == &world.taskObject());
+}
+
+void TestWorld::regripHoldsTheObjectOutOfThePalm() {
+  // A hand going behind the back knocks the object it holds against the torso: the grip gives
+  // way and the hand grips again where the object touches it. It must hold it there, not pushed
+  // into the soft palm, or the overlap grows with every re-grip (1.7, 3.8 … 19 mm) and springs
+  // back against the object the moment the hand lets go: 40–50 N on the palm, charged to the
+  // robot that grips the object then (population 2026 #166, #252, #258, all `hidden`; these two
+  // draws re-grip dozens of times). The robot stays at home here.
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const auto paths =
+      writePopulation({drawScenario(2026, 166), drawScenario(2026, 258)}, dir.path().toStdString());
+  for (const auto& path : paths) {
+    SimWorld world(loadScenario(path.string()));
+    const auto offsetAlongPalmNormal = [&world] {
+      const Eigen::Isometry3d T_palm = world.human().T_world_palm();
+      const Eigen::Vector3d d =
+          world.taskObject().T_world_object().translation() - T_palm.translation();
+      return std::abs(d.dot(T_palm.linear().col(2)));
+    };
+    QVERIFY(world.human().held() == &world.taskObject());
+    const double start_m = offsetAlongPalmNormal();
+    int regrips = 0;  // steps ending with the object out of the hand, then held again
+    const SimObject* was_held = world.human().held();
+    while (world.time_s() < 16.0) {  // the hand is back out well before
+      world.step();
+      const SimObject* held = world.human().held();
+      if (held != nullptr && was_held == nullptr)
+        ++regrips;
+      was_held = held;
+    }
+    QVERIFY(world.human().held() == &world.taskObject());
+    // Held out again with nothing pushing: where the last grip holds it.
+    const double deeper_m = start_m - offsetAlongPalmNormal();
+    qInfo(
+        "%s: out of the hand %d times; held out again, the object %.1f mm deeper in the palm than "
+        "at the "
+        "start",
+        path.stem().string().c_str(), regrips, 1e3 * deeper_m);
+    QVERIFY2(regrips > 0, "the draw no longer knocks the object out of the grip");
+    QVERIFY(deeper_m < 0.002);
+  }
 }
 
 void TestWorld::sameSeedGivesIdenticalTrajectories() {
