@@ -40,6 +40,15 @@ Eigen::Isometry3d pickPose(const PhaseContext& ctx, double standoff_m, double li
   const Eigen::Vector3d p_grasp = ctx.board.p_world_object_pick;
   const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), pickYaw(p_grasp));
   Eigen::Vector3d p = p_grasp + R.col(2) * (ctx.gripper.grasp_depth_m - standoff_m);
+  // Never lower than the gripper body allows: its underside (body_below_axis_m under the tool
+  // axis, the pads ahead of it) stays kTableClearanceM above the table. On an object lower than
+  // grip_below_top_m + body_below_axis_m (the 5 cm red cube: tcp 2 cm over the table) the pick
+  // put the body 2 cm into the table top: 480 N on the wrist, the sensor saturated, every
+  // to-human red-cube pick of population 2026 ended safety_force (12 of 14, truth). The pads
+  // then hold the object's top band only (1.75 cm of the cube's 5 cm).
+  constexpr double kTableClearanceM = 0.005;
+  p.z() = std::max(p.z(),
+                   ctx.workcell.table_top_z_m + ctx.gripper.body_below_axis_m + kTableClearanceM);
   p.z() += lift_m;
   return makePose(R, p);
 }

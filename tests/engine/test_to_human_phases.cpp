@@ -291,6 +291,34 @@ class TestToHumanPhases : public QObject {
     QVERIFY(all_running);
   }
 
+  /// The table pick never puts the gripper body into the table: on the 5 cm cube the grip
+  /// 3 cm below its top put the tcp 2 cm over the table and the body's underside (4 cm below
+  /// the axis) 2 cm into it — 480 N, the wrist sensor saturated, every to-human red-cube pick of
+  /// population 2026 ended safety_force.
+  void thePickKeepsTheGripperBodyAboveTheTable() {
+    Fixture f;
+    f.workcell.table_top_z_m = 0.50;
+    f.gripper.body_below_axis_m = 0.04;
+    f.gripper.grip_below_top_m = 0.03;
+    f.gripper.grasp_depth_m = 0.02;
+    f.board.p_world_object_pick = Eigen::Vector3d(0.62, 0.50, 0.52);  // 3 cm under the top
+    for (const char* name : {"to-object", "approach-object"}) {
+      task::Phase& phase = f.phase(name);
+      f.arm.T_world_tcp.translation() = Eigen::Vector3d(0.55, 0.50, 0.52);
+      phase.onStart(f.ctx, f.inputs(0.0));
+      for (int i = 0; i < 3; ++i) {
+        task::PhaseCommand cmd;
+        phase.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
+        QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Pose));
+        const double underside_z = cmd.T_world_goal.translation().z() - 0.04;
+        QVERIFY2(
+            underside_z > 0.50,
+            qPrintable(
+                QString("%1: the body's underside at %2 m").arg(name).arg(underside_z, 0, 'f', 3)));
+      }
+    }
+  }
+
   /// A hand that comes to the object while the robot is down at it (to-object) stops it there;
   /// without a body tracker nothing is known and nothing waits.
   void aHandArrivingHoldsTheNextPhasesToo() {
