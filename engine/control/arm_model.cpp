@@ -161,4 +161,31 @@ void computeTcpJacobian(const ArmModel& model, ArmData& data, const Vector6d& q)
   }
 }
 
+std::optional<Vector6d> otherWristSolution(const ArmModel& model, const Vector6d& q) {
+  // Rz(θ4 + π)·Ry(−θ5)·Rz(θ6 + π) = Rz(θ4)·Ry(θ5)·Rz(θ6): the kinematic angles θ = q + zero
+  // offset turn, so J5's mirror is about its offset.
+  Vector6d q_other = q;
+  const auto& j5 = model.joints[4];
+  q_other(4) = -q(4) - 2.0 * j5.zero_offset_rad;
+  for (const int i : {3, 5}) {
+    const JointModel& j = model.joints[static_cast<std::size_t>(i)];
+    const double centre = 0.5 * (j.lower_rad + j.upper_rad);
+    const double up = q(i) + std::numbers::pi;
+    const double down = q(i) - std::numbers::pi;
+    q_other(i) = std::abs(up - centre) <= std::abs(down - centre) ? up : down;
+  }
+  for (int i = 0; i < kArmJoints; ++i) {
+    const JointModel& j = model.joints[static_cast<std::size_t>(i)];
+    if (q_other(i) < j.lower_rad || q_other(i) > j.upper_rad)
+      return std::nullopt;
+  }
+  ArmData a;
+  ArmData b;
+  forwardKinematics(model, a, q);
+  forwardKinematics(model, b, q_other);
+  if ((a.T_world_flange.matrix() - b.T_world_flange.matrix()).cwiseAbs().maxCoeff() > 1e-9)
+    return std::nullopt;
+  return q_other;
+}
+
 }  // namespace handover::control

@@ -18,6 +18,7 @@
 #include <array>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "engine/robot/spatial.h"
 
@@ -82,5 +83,12 @@ void forwardKinematics(const ArmModel& model, ArmData& data, const Vector6d& q);
 
 /// forwardKinematics plus data.J_world_tcp.
 void computeTcpJacobian(const ArmModel& model, ArmData& data, const Vector6d& q);
+
+/// The wrist's other solution for the tcp pose of q: J4 + 180°, J5 mirrored, J6 + 180° (the
+/// two branches of a spherical wrist, whose J4, J5 and J6 axes meet in one point); J1–J3 stay.
+/// J4 and J6 each take whichever of ±180° lies nearer the middle of their range. Empty if the
+/// model's wrist is not spherical (the flange pose would differ) or a joint would leave its
+/// limits.
+std::optional<Vector6d> otherWristSolution(const ArmModel& model, const Vector6d& q);
 
 }  // namespace handover::control

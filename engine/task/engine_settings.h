@@ -108,6 +108,11 @@ struct MoveSettings {
   /// Arrived within this position and this angle (ours).
   double arrive_m = 0.005;
   double arrive_rad = 0.05;
+  /// MovePhase::kWristToCentre turns the wrist to its other branch (in joints, J1–J3 still)
+  /// only if the tool, with the held object, tilts no more than this on the way (ours: what a
+  /// held cup or box bears without its contents shifting much; the turn after the lift tilts it
+  /// by |J5|, 8–23° in population 2026).
+  double wrist_turn_max_tilt_rad = 30.0 * std::numbers::pi / 180.0;
 };
 
 /// ReleasePhase (and the safe end's let-go): the fingers are clear of the object once they

@@ -1,6 +1,8 @@
 #include "engine/task/phases_common.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "engine/control/servo.h"
@@ -345,8 +347,55 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
 
 // --- MovePhase ------------------------------------------------------------------------------
 
+std::optional<Vector6d> wristTurnToCentre(const control::ArmModel& model, const Vector6d& q,
+                                          double max_tilt_rad) {
+  const control::JointModel& j4 = model.joints[3];
+  const double centre = 0.5 * (j4.lower_rad + j4.upper_rad);
+  if (std::abs(q(3) - centre) <= 0.5 * std::numbers::pi)
+    return std::nullopt;
+  const std::optional<Vector6d> q_other = control::otherWristSolution(model, q);
+  if (!q_other)
+    return std::nullopt;
+  // The tool leaves its pose on the way (J1–J3 still, the wrist passes J5 = 0, where the tool
+  // lies along the forearm): the largest angle from it along the straight joint path.
+  control::ArmData data;
+  control::forwardKinematics(model, data, q);
+  const Eigen::Matrix3d R_start = data.T_world_tcp.linear();
+  constexpr int kSamples = 32;
+  for (int k = 1; k < kSamples; ++k) {
+    const double s = static_cast<double>(k) / kSamples;
+    control::forwardKinematics(model, data, q + s * (*q_other - q));
+    if (Eigen::AngleAxisd(data.T_world_tcp.linear() * R_start.transpose()).angle() > max_tilt_rad)
+      return std::nullopt;
+  }
+  return q_other;
+}
+
+void MovePhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
+  goal_ = goal_fn_(ctx, in);
+  q_wrist_turned_.reset();
+  if (wrist_to_centre_) {
+    q_wrist_turned_ =
+        wristTurnToCentre(ctx.model, in.state->q, ctx.settings.move.wrist_turn_max_tilt_rad);
+    T_world_turn_ = in.arm->T_world_tcp;
+  }
+}
+
 PhaseResult MovePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
   const MoveSettings& s = ctx.settings.move;
+  // The wrist's turn first, in joints (the tcp's speed capped as the move's), then the move.
+  if (q_wrist_turned_ && (in.state->q - *q_wrist_turned_).cwiseAbs().maxCoeff() < s.arrive_rad)
+    q_wrist_turned_.reset();
+  if (q_wrist_turned_) {
+    out.motion = PhaseCommand::Motion::Joints;
+    out.q_goal = *q_wrist_turned_;
+    out.T_world_goal = T_world_turn_;
+    out.max_speed_m_s = ctx.settings.*speed_;
+    out.gain_1_s = s.gain_1_s;
+    out.retreat = retreat_;
+    out.near_human = near_human_;
+    return PhaseResult::running();
+  }
   out.motion = PhaseCommand::Motion::Pose;
   out.T_world_goal = goal_;
   out.max_speed_m_s = ctx.settings.*speed_;

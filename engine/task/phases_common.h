@@ -164,10 +164,13 @@ class ClosePhase : public Phase {
 class MovePhase : public Phase {
  public:
   using GoalFn = PoseFn;
-  enum Flags { kNone = 0, kRetreat = 1, kNearHuman = 2 };
+  enum Flags { kNone = 0, kRetreat = 1, kNearHuman = 2, kWristToCentre = 4 };
   /// speed: the EngineSettings field that caps the move (transport_speed_m_s, ...);
   /// kRetreat: moving away from the human (the guard lets it through after a trip);
   /// kNearHuman: the move starts in the handover zone (SF_body's camera limit does not apply);
+  /// kWristToCentre: first, where J4 is more than 90° from the middle of its range, the wrist
+  /// turns in joints to its other branch for the same tool pose (control::otherWristSolution),
+  /// if the tool tilts no more than MoveSettings::wrist_turn_max_tilt_rad on the way;
   /// timeout: the PhaseTimeouts field that bounds it.
   MovePhase(const char* name, const char* announcement, GoalFn goal, double EngineSettings::*speed,
             int flags = kNone, double PhaseTimeouts::*timeout = &PhaseTimeouts::transport_s)
@@ -177,11 +180,12 @@ class MovePhase : public Phase {
         speed_(speed),
         timeout_(timeout),
         retreat_(flags & kRetreat),
-        near_human_(flags & kNearHuman) {}
+        near_human_(flags & kNearHuman),
+        wrist_to_centre_(flags & kWristToCentre) {}
   const char* name() const override { return name_; }
   const char* announcement() const override { return announcement_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.*timeout_; }
-  void onStart(PhaseContext& ctx, const PhaseInputs& in) override { goal_ = goal_fn_(ctx, in); }
+  void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override;
 
  private:
@@ -192,8 +196,17 @@ class MovePhase : public Phase {
   double PhaseTimeouts::*timeout_;
   bool retreat_;
   bool near_human_;
+  bool wrist_to_centre_;
   Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
+  std::optional<Vector6d> q_wrist_turned_;  ///< While the wrist turns: the joints it turns to.
+  Eigen::Isometry3d T_world_turn_ = Eigen::Isometry3d::Identity();  ///< The tcp pose meanwhile.
 };
+
+/// The other wrist branch for the tool pose at q if J4 is more than 90° from the middle of its
+/// range (the handover's turn of ~±100° toward a hand then has room on either side) and the
+/// straight joint path there tilts the tool by at most max_tilt_rad; empty otherwise.
+std::optional<Vector6d> wristTurnToCentre(const control::ArmModel& model, const Vector6d& q,
+                                          double max_tilt_rad);
 
 /// Back to the joints the episode started at (Blackboard::q_home), straight in joint space at
 /// a Cartesian move's tcp speed cap, done when the tcp is at home. A Cartesian line home can

@@ -556,8 +556,11 @@ PhaseList toHumanPhases() {
   phases.add<MovePhase>("lift", announce::kBringingIt, &liftObject,
                         &EngineSettings::leave_speed_m_s);
   // High and from behind: straight from the table to the watch pose folds the elbow into J3's
-  // limit and sweeps the object past the waiting hand.
-  phases.add<MovePhase>("to-human", nullptr, &highWaypoint, &EngineSettings::transport_speed_m_s);
+  // limit and sweeps the object past the waiting hand. The wrist first turns to its branch
+  // with J4 near 0 (here, far from the person): the pick leaves it on the other (J4 ~185°),
+  // from which a left hand or a hand held aside needs J4 ~255–267°, into its 270° limit.
+  phases.add<MovePhase>("to-human", nullptr, &highWaypoint, &EngineSettings::transport_speed_m_s,
+                        MovePhase::kWristToCentre);
   const PhaseRef find_hand =
       phases.add<FindHandPhase>("find-hand", announce::kHoldHandOut, perception::Goal::LoadFreeHand,
                                 &watchHandFromBeside, &besidePalm);

@@ -27,3 +27,5 @@ handover_add_test(test_find_phases SOURCES test_find_phases.cpp
   LIBS handover_task LABELS quick)
 handover_add_test(test_home_move SOURCES test_home_move.cpp
   LIBS handover_task LABELS quick)
+handover_add_test(test_wrist_branch SOURCES test_wrist_branch.cpp
+  LIBS handover_task LABELS quick)
