@@ -99,6 +99,12 @@ struct ClosePhaseSettings {
   double light_force_n = 5.0;
   double wider_than_object_m = 0.01;
   double blocked_s = 0.1;
+  /// Pressing, but stopped narrower than the object's narrowest side (TaskSpec's object) by
+  /// more than this: the objects are rigid, so what the pads squeeze is soft — the hand that
+  /// holds the object (000 §3E SF_hand: the robot never closes on the hand). The pads open
+  /// and the grasp is tried again higher. Ours: truth closes stop within 1.5 mm of the
+  /// object's side (above); 3 mm more is the pads' and the objects' tolerance.
+  double narrower_than_object_m = 0.003;
 };
 
 /// MovePhase: to a pose computed on entry, at one of the move speeds of EngineSettings.

@@ -327,6 +327,23 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
     return retry_phase_ ? PhaseResult::retry(*retry_phase_, why)
                         : PhaseResult::failed(human_holds_ ? "safety_hand" : "not_graspable", why);
   }
+  // Pressing, stopped narrower than any side of the (rigid) object and not shut: they squeeze
+  // something soft, the giver's palm under the object (pop-2026-411: a 5 cm cube, the pads at
+  // 4.4 cm on the 2.8 cm palm, 20 N a finger for the whole wait-release, 42.6 N on the hand).
+  const double narrowest_m = ctx.task.object.size_m.minCoeff();
+  const bool squeezing =
+      in.state->gripper_force_n > s.pressing_fraction * ctx.settings.grip_force_n;
+  if (human_holds_ && narrowest_m > 0.0 && squeezing &&
+      in.state->gripper_width_m > s.closed_width_m &&
+      in.state->gripper_width_m < narrowest_m - s.narrower_than_object_m) {
+    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+    ctx.board.grasp_raise_m =
+        std::min(ctx.settings.max_grasp_raise_m,
+                 ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
+    const char* why = "the fingers stopped narrower than the object: squeezing the hand under it";
+    return retry_phase_ ? PhaseResult::retry(*retry_phase_, why)
+                        : PhaseResult::failed("safety_hand", why);
+  }
   if (in.in_phase_s < s.settle_s)
     return PhaseResult::running();
   // Settled: the motor effort says the fingers press on something, or they stopped closed.

@@ -178,6 +178,28 @@ class TestClosePhase : public QObject {
     QVERIFY(f.board.holding);
     QVERIFY(cycles * 0.004 >= f.settings.close_phase.settle_s - 1e-9);
   }
+
+  /// Pressing at 4.4 cm on the 5 cm rigid cube (pop-2026-411, truth: the pads on the 2.8 cm
+  /// palm under it): they squeeze the hand, not the cube; open, the grasp raised, back to
+  /// tracking, never "holding" (before: held, 20 N a finger on the palm for the 20 s
+  /// wait-release, 42.6 N on the hand).
+  void stoppedNarrowerThanTheObjectTheyOpen() {
+    Fixture f(task::TaskKind::FromHuman);
+    task::Phase& close = f.close();
+    close.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = 0.044;
+    f.state.gripper_force_n = f.settings.grip_force_n;
+    task::PhaseResult r;
+    task::PhaseCommand cmd;
+    for (int i = 0; i < 200 && r.status == task::PhaseResult::Status::Running; ++i) {
+      cmd = {};
+      r = close.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Retry));
+    QVERIFY(!f.board.holding);
+    QCOMPARE(cmd.gripper->width_m, f.settings.open_width_m);
+    QCOMPARE(f.board.grasp_raise_m, f.settings.blocked_grasp_raise_m);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestClosePhase)
