@@ -94,6 +94,7 @@ HiddenParams parseHidden(Node& n, double duration_s) {
   p.at_s = startTime(n, "at_s", p.at_s, duration_s);
   p.duration_s = n.number("duration_s", kPositive, p.duration_s);
   p.speed_mps = n.number("speed_mps", Range::between(0.1, 1.5), p.speed_mps);
+  p.after_robot_looks = n.boolean("after_robot_looks", p.after_robot_looks);
   n.finish();
   return p;
 }

@@ -50,7 +50,13 @@ struct DistractedParams {
 /// Puts the hand behind the back (out of the camera's sight) for a while, then back (004 §5:
 /// the hand-pose fallback keeps servoing briefly and aborts after a time-out).
 struct HiddenParams {
+  /// Seconds into the episode; with after_robot_looks, seconds after the robot's camera first
+  /// faced the hand (HumanSenses::robot_camera_faces_hand).
   double at_s = 6.0;
+  /// "Once the robot has seen the hand": a to-human robot first fetches the object (~20 s),
+  /// so a hide at a fixed time came before the robot ever looked (population 2026: none of the
+  /// 4 to-human hidden-long draws ended vision_lost; not_found, timeout or success).
+  bool after_robot_looks = false;
   double duration_s = 2.0;
   double speed_mps = 0.8;
 };

@@ -18,6 +18,10 @@ struct HumanSenses {
   /// Centre of the object the human means to point at (it looks at it); empty when that
   /// object is not in the world or the human is not pointing.
   std::optional<Eigen::Vector3d> pointed_object_human;
+  /// The robot watches the hand: its eye-in-hand camera, holding still, has had the palm within
+  /// the Kinect's image and depth range for 0.1 s in a row (a person sees the robot stop and
+  /// look at her hand; set by the world each step, SimWorld::step).
+  bool robot_camera_faces_hand = false;
 };
 
 struct HumanIntent {

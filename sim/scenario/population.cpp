@@ -298,8 +298,8 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
   f["stance"] = bin(distance, {{1.03, "0.8-1.03 m"}, {1.27, "1.03-1.27 m"}, {9.0, "1.27-1.5 m"}});
   f["aside"] = bin(std::abs(aside), {{0.12, "within 0.12 m"}, {9.0, "0.12-0.35 m aside"}});
   f["turn"] = bin(std::abs(turn_deg), {{10.0, "within 10 deg"}, {99.0, "10-25 deg"}});
-  f["height"] = bin(shoulder_h,
-                    {{1.35, "1.25-1.35 m"}, {1.45, "1.35-1.45 m"}, {9.0, "1.45-1.55 m"}});
+  f["height"] =
+      bin(shoulder_h, {{1.35, "1.25-1.35 m"}, {1.45, "1.35-1.45 m"}, {9.0, "1.45-1.55 m"}});
   f["shirt"] = skin_like_shirt ? "skin-like" : "other";
   f["glove"] = glove ? "yes" : "no";
 
@@ -434,13 +434,23 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
       break;
     }
     case Behaviour::Hidden:
-    case Behaviour::HiddenLong:
-      behaviour["hidden"] =
-          QJsonObject{{"at_s", rounded(d.uniform(4.0, 9.0), 1)},
-                      {"duration_s", b == Behaviour::Hidden ? rounded(d.uniform(1.0, 2.5), 1)
-                                                            : rounded(d.uniform(22.0, 30.0), 1)},
-                      {"speed_mps", rounded(d.uniform(0.6, 1.0), 2)}};
+      behaviour["hidden"] = QJsonObject{{"at_s", rounded(d.uniform(4.0, 9.0), 1)},
+                                        {"duration_s", rounded(d.uniform(1.0, 2.5), 1)},
+                                        {"speed_mps", rounded(d.uniform(0.6, 1.0), 2)}};
       break;
+    case Behaviour::HiddenLong: {
+      // vision_lost needs a hand the robot has seen: the hide starts 0-1 s after the robot
+      // first watches the hand (HumanSenses::robot_camera_faces_hand), not at a fixed time (a
+      // to-human robot fetches the object first, ~20 s, and a hide at 4-9 s came before it ever
+      // looked: not_found or timeout). Drawn in the same order as before, so the other factors of
+      // every draw stay the same.
+      const double at_s = rounded(d.uniform(0.0, 1.0), 1);
+      behaviour["hidden"] = QJsonObject{{"at_s", at_s},
+                                        {"after_robot_looks", true},
+                                        {"duration_s", rounded(d.uniform(22.0, 30.0), 1)},
+                                        {"speed_mps", rounded(d.uniform(0.6, 1.0), 2)}};
+      break;
+    }
     case Behaviour::HoldAndDrive: {
       QJsonArray path;
       double t = 0.0;

@@ -62,7 +62,14 @@ HiddenLayer::HiddenLayer(const HiddenParams& p, Arm arm)
 
 void HiddenLayer::update(HumanStep& step) {
   constexpr double kNear_m = 0.06;  // close enough to the via point to turn the corner
-  const bool in_window = step.t_s >= p_.at_s && step.t_s < p_.at_s + p_.duration_s;
+  if (!looked_at_s_ && step.senses != nullptr && step.senses->robot_camera_faces_hand)
+    looked_at_s_ = step.t_s;
+  // The window opens at_s into the episode, or at_s after the robot first looked at the hand
+  // (never, if it never does).
+  std::optional<double> start_s = p_.at_s;
+  if (p_.after_robot_looks)
+    start_s = looked_at_s_ ? std::optional<double>(*looked_at_s_ + p_.at_s) : std::nullopt;
+  const bool in_window = start_s && step.t_s >= *start_s && step.t_s < *start_s + p_.duration_s;
   const bool at_side = (step.palm_now_human - side_).norm() < kNear_m;
   switch (phase_) {
     case Phase::Out:

@@ -64,6 +64,7 @@ class HiddenLayer final : public HumanLayer {
   Eigen::Vector3d side_;
   Eigen::Vector3d behind_;
   Phase phase_ = Phase::Out;
+  std::optional<double> looked_at_s_;  ///< When the robot's camera first faced the hand.
 };
 
 class LeanLayer final : public HumanLayer {

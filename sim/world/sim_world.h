@@ -64,6 +64,9 @@ class SimWorld {
 
   /// True once per camera period (30 Hz): the step after which a real camera would deliver.
   bool cameraFrameDue() const;
+  /// The human's hand is in the eye-in-hand camera's image and depth range (truth; fed to the
+  /// human as HumanSenses::robot_camera_faces_hand).
+  bool cameraFacesHand() const;
   /// Eye-in-hand RGB-D frame with the Kinect sensor models applied; buffers are reused.
   void renderEyeInHand(RgbdFrame& frame);
   /// The same camera without sensor noise: what tests compare against.
@@ -119,6 +122,12 @@ class SimWorld {
   std::optional<RgbNoiseModel> rgb_noise_;
   std::uint64_t frame_index_ = 0;
   double camera_period_s_;
+  /// HumanSenses::robot_camera_faces_hand: the camera faced the hand, still (below 2 cm/s),
+  /// for 0.1 s (three camera frames) in a row — the robot stopped to look at it.
+  static constexpr double kWatchStillSpeed_m_s = 0.02;
+  static constexpr double kWatchingAfter_s = 0.1;
+  Eigen::Vector3d last_p_world_camera_ = Eigen::Vector3d::Zero();
+  double watched_hand_s_ = 0.0;
   long steps_ = 0;
   bool robot_visible_ = true;
   std::vector<DrawItem> draw_items_;

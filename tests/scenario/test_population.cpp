@@ -184,6 +184,9 @@ class TestPopulation : public QObject {
         QVERIFY(number(behaviour["receive"].toObject(), "pull_peak_n") <= 10.0);
       if (b == "fingers-across")
         QVERIFY(behaviour["give"].toObject()["fingers_across_grasp_area"].toBool());
+      // vision_lost needs a hand the robot has seen: hidden-long hides only after it looked.
+      if (b == "hidden-long")
+        QVERIFY(behaviour["hidden"].toObject()["after_robot_looks"].toBool());
     }
     // The too-wide and too-low objects are a fifth of the catalogue.
     QVERIFY(not_graspable > 50 && not_graspable < 160);

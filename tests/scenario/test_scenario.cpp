@@ -29,9 +29,9 @@ struct Sample {
 /// A scripted stand-in for the world and the robot, plausible enough for the behaviours:
 /// from-human: the robot grips the held object at `grip_at_s` with 20 N;
 /// to-human: the object touches the palm at `grip_at_s`; the robot lets go once the human
-/// pulls with ≥ 12 N.
+/// pulls with ≥ 12 N. The robot's camera faces the hand from `looks_at_s` on (never if < 0).
 std::vector<Sample> run(const Scenario& s, std::uint64_t seed, double grip_at_s = 3.0,
-                        double until_s = -1.0) {
+                        double until_s = -1.0, double looks_at_s = -1.0) {
   HumanBehaviour human(s, seed);
   std::vector<Sample> out;
   HumanIntent last = human.current();
@@ -41,6 +41,7 @@ std::vector<Sample> run(const Scenario& s, std::uint64_t seed, double grip_at_s 
     const double t = i * kDt;
     HumanSenses senses;
     senses.palm_position_human = last.palm_target_human;
+    senses.robot_camera_faces_hand = looks_at_s >= 0.0 && t >= looks_at_s;
     if (s.task == Task::FromHuman) {
       senses.holds_object = last.grip;
       senses.object_touches_palm = last.grip;
@@ -368,6 +369,31 @@ class TestScenario : public QObject {
       const bool in_torso = std::abs(p.x()) < 0.12 && std::abs(p.y()) < 0.20 && p.z() > 0.8;
       QVERIFY2(!in_torso, qPrintable(QString("t=%1").arg(x.t)));
     }
+  }
+
+  void hidingOnceTheRobotLooksWaitsForTheRobot() {
+    // A to-human robot fetches the object first (~20 s): a hide timed from the episode's start
+    // came before it ever looked at the hand (population 2026: not_found and timeout where the
+    // draw expected vision_lost). With after_robot_looks the hide is timed from the first look.
+    Scenario s = loadScenario("hand-hidden-long");
+    HiddenParams& h = *s.behaviour.hidden;
+    h.after_robot_looks = true;
+    h.at_s = 1.0;
+    const double looks_at_s = 20.0;
+    const double behind_s = looks_at_s + h.at_s + 2.0;  // the hand travels ~1 s to the back
+    const auto samples = run(s, s.seed, 100.0, behind_s, looks_at_s);
+    const Eigen::Vector3d& out = s.behaviour.hold_out.palm_human;
+    // Still held out before the robot looks and until at_s after (at 8 s the catalogue's own
+    // timing would have hidden it).
+    QVERIFY((at(samples, 8.5).intent.palm_target_human - out).norm() < 0.01);
+    QVERIFY((at(samples, looks_at_s + h.at_s - 0.05).intent.palm_target_human - out).norm() < 0.01);
+    QVERIFY(at(samples, behind_s).intent.palm_target_human.x() < -0.1);
+    QCOMPARE(at(samples, behind_s).intent.activity, std::string_view("hiding-hand"));
+    // A robot that never looks at the hand never sees it hidden.
+    const auto never = run(s, s.seed, 100.0, behind_s);
+    for (const Sample& x : never)
+      QVERIFY2((x.intent.palm_target_human - out).norm() < 0.01,
+               qPrintable(QString("t=%1").arg(x.t)));
   }
 
   void fingersAcrossTheGraspArea() {
