@@ -72,7 +72,11 @@ std::string whereIs(const sim::SimWorld& world) {
 }  // namespace
 
 Eigen::Vector3d trueGraspTarget(const sim::SimWorld& world, const task::Engine& engine) {
-  const Eigen::Vector3d approach = world.arm().T_world_tcp().linear().col(2);
+  // The grasp depth is horizontal, past the near face, also for a tool pitched down over the
+  // giver's hand (which the engine reports as a raise, EpisodeResult::grasp_raise_m).
+  Eigen::Vector3d approach = world.arm().T_world_tcp().linear().col(2);
+  approach.z() = 0.0;
+  approach.normalize();
   return sim::trueGraspCentre(world.taskObject(), approach) +
          approach * engine.gripper().grasp_depth_m +
          Eigen::Vector3d::UnitZ() * engine.telemetry().grasp_raise_m;

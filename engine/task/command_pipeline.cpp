@@ -218,7 +218,7 @@ void CommandPipeline::recordTelemetry(const PhaseCommand& cmd, const PhaseInputs
   t.gripper_force_n = in.state->gripper_force_n;
   t.speed_scale = verdict.speed_scale;
   t.body_distance_m = verdict.body_distance_m;
-  t.grasp_raise_m = board.grasp_raise_m;
+  t.grasp_raise_m = std::max(board.grasp_raise_m, board.grasp_lift_m);
   const perception::Percept* percept = estimator.lastPercept();
   t.vision_status = percept ? percept->packet.status : vision::VisionStatus::Lost;
   t.trip = verdict.trip;

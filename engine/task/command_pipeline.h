@@ -40,7 +40,7 @@ struct EngineTelemetry {
   double speed_scale = 1.0;
   safety::Trip trip = safety::Trip::None;
   double body_distance_m = 0.0;  ///< 0 when no body point is seen.
-  double grasp_raise_m = 0.0;    ///< Blackboard::grasp_raise_m.
+  double grasp_raise_m = 0.0;    ///< Blackboard::grasp_raise_m, or grasp_lift_m when higher.
 };
 
 class CommandPipeline {

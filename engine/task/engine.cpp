@@ -163,7 +163,7 @@ void Engine::endEpisode(double now_s, std::string failure, std::string detail) {
   o.duration_s = now_s - o.started_s;
   o.safety_stops = pipeline_.totalTrips();
   o.grasp_error_m = board_.grasp_error_m;
-  o.grasp_raise_m = board_.grasp_raise_m;
+  o.grasp_raise_m = std::max(board_.grasp_raise_m, board_.grasp_lift_m);
   pipeline_.stop();
   record_.post(o.success ? EngineEvent::Kind::Status : EngineEvent::Kind::Error, now_s, phaseName(),
                o.success ? "success" : o.failure + ": " + o.detail);

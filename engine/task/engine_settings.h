@@ -324,6 +324,16 @@ struct EngineSettings {
   /// At most this much in all: higher, the pads' upper edge would leave a short object's top
   /// (the perceived grasp point lies 3 cm below it; the 9 cm cyan cup keeps 1.5 mm).
   double max_grasp_raise_m = 0.016;
+  /// From the human: the giver's hand reaches this far above the body tracker's hand joint (the
+  /// Kinect's HAND joint, the middle of the palm): half an adult's hand breadth, 8–9 cm (ours,
+  /// from anthropometry). A short object held by its lower part has the hand's edge there.
+  double giver_hand_half_breadth_m = 0.042;
+  /// …and a grasp pitched down over that edge keeps the gripper this far above it (ours: the
+  /// skeleton's hand joint is low-pass filtered, EngineSettings gives it no noise bound).
+  double over_hand_clearance_m = 0.003;
+  /// A pitched grasp only where the wrist stays this far inside the arm's full stretch (ours:
+  /// the RX90's elbow straightens into a singularity, where the resolved-rate law crawls).
+  double stretch_margin_m = 0.03;
   double grip_force_n = 20.0;  ///< Clamping force per finger.
   double open_width_m = 0.10;  ///< Fully open.
   /// Distance in front of the target the tcp keeps while tracking (000 §3C safety distance):

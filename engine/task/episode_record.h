@@ -22,7 +22,8 @@ struct EngineOutcome {
   std::vector<std::pair<std::string, double>> phase_durations_s;
   std::optional<double> grasp_error_m;  ///< The engine's own estimate, tcp to target at close.
   /// How much higher than the perceived grasp point the engine grasped, after a blocked
-  /// approach (Blackboard::grasp_raise_m): 0 when it took the point as perceived.
+  /// approach (Blackboard::grasp_raise_m) or for a grasp pitched over the giver's hand
+  /// (Blackboard::grasp_lift_m): 0 when it took the point as perceived.
   double grasp_raise_m = 0.0;
   double max_wrist_force_n = 0.0;  ///< Largest tared tool force.
   std::optional<double> min_body_distance_m;

@@ -61,6 +61,11 @@ struct Blackboard {
   /// How much higher than the perceived grasp point the pads go: raised after an approach that
   /// the human's hand blocked (EngineSettings::blocked_grasp_raise_m), 0 until then.
   double grasp_raise_m = 0.0;
+  /// From the human: the tool pitched down by this for the grasp (0: horizontal, the home
+  /// orientation), chosen when the approach starts and kept through lift, carry and put-down so
+  /// the object stays upright; and the tcp this much above the perceived grasp point with it.
+  double grasp_pitch_rad = 0.0;
+  double grasp_lift_m = 0.0;
   std::optional<double> grasp_closed_s;
   /// The goal whose target has been seen: once seen, losing it for good is vision_lost, not
   /// not_found.

@@ -38,6 +38,17 @@ inline Eigen::Matrix3d turnedTool(const Eigen::Matrix3d& R_world_home, double ya
          R_world_home;
 }
 
+/// `R_world_tool` pitched down by `pitch_rad` about the horizontal axis across its tool axis
+/// (z): the tool axis tips toward the floor, the closing axis stays where it was.
+inline Eigen::Matrix3d pitchedDown(const Eigen::Matrix3d& R_world_tool, double pitch_rad) {
+  if (pitch_rad == 0.0)
+    return R_world_tool;
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(R_world_tool.col(2));
+  if (across.norm() < 1e-9)
+    return R_world_tool;
+  return Eigen::AngleAxisd(pitch_rad, across.normalized()).toRotationMatrix() * R_world_tool;
+}
+
 /// The tool moved back along its own axis by `back_m` and up by `up_m`, orientation kept.
 inline Eigen::Isometry3d backAndUp(Eigen::Isometry3d T_world_tcp, double back_m, double up_m) {
   T_world_tcp.translation() -= T_world_tcp.linear().col(2) * back_m;

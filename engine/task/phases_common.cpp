@@ -184,6 +184,10 @@ void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   trigger_ = control::CloseTrigger(ctx.settings.close);
   p_world_skeleton_start_ = in.target->p_world_skeleton_hand;
   backing_off_ = false;
+  ctx.board.grasp_pitch_rad = 0.0;
+  ctx.board.grasp_lift_m = 0.0;
+  if (grasp_tool_)
+    grasp_tool_(ctx, in);
   const Eigen::Vector3d p_goal = ctx.board.p_world_grasp + offset_(ctx, in);
   const Eigen::Vector3d p_tcp = in.arm->T_world_tcp.translation();
   rising_ = to_palm_ && p_goal.z() - p_tcp.z() > ctx.settings.approach_phase.rise_first_above_m;
@@ -207,7 +211,8 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
       return PhaseResult::retry(track_phase_, "the hand moved during the approach");
   }
   const Eigen::Isometry3d goal =
-      makePose(ctx.board.T_world_home.linear(), ctx.board.p_world_grasp + offset_(ctx, in));
+      makePose(pitchedDown(ctx.board.T_world_home.linear(), ctx.board.grasp_pitch_rad),
+               ctx.board.p_world_grasp + offset_(ctx, in));
   if (rising_) {
     out.motion = PhaseCommand::Motion::Pose;
     out.T_world_goal = makePose(goal.linear(), p_world_rise_);

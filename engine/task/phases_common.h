@@ -16,6 +16,9 @@ using GoalOffset = Eigen::Vector3d (*)(const PhaseContext&, const PhaseInputs&);
 
 using PoseFn = Eigen::Isometry3d (*)(const PhaseContext&, const PhaseInputs&);
 
+/// Chooses the grasp's tool pitch when an approach starts (Blackboard::grasp_pitch_rad, _lift_m).
+using GraspToolFn = void (*)(PhaseContext&, const PhaseInputs&);
+
 /// Where the robot waits for a hand held out to it: the tcp well back from where people hold
 /// their hands out (docs/scenarios.md: the palm ~0.65 m from the base, 0.80 m above it), so the
 /// camera sees them from beyond the Kinect's 0.4 m minimum range.
@@ -99,9 +102,15 @@ class TrackPhase : public Phase {
 class ApproachPhase : public Phase {
  public:
   /// track_phase: where to go back when the hand moved during the approach.
+  /// grasp_tool: sets the grasp's tool pitch as the approach starts (nullptr: horizontal).
   ApproachPhase(const char* name, perception::Goal goal, GoalOffset offset, bool to_palm,
-                PhaseRef track_phase)
-      : name_(name), goal_(goal), offset_(offset), to_palm_(to_palm), track_phase_(track_phase) {}
+                PhaseRef track_phase, GraspToolFn grasp_tool = nullptr)
+      : name_(name),
+        goal_(goal),
+        offset_(offset),
+        to_palm_(to_palm),
+        track_phase_(track_phase),
+        grasp_tool_(grasp_tool) {}
   const char* name() const override { return name_; }
   double timeout_s(const PhaseTimeouts& t) const override { return t.approach_s; }
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override;
@@ -123,6 +132,7 @@ class ApproachPhase : public Phase {
   GoalOffset offset_;
   bool to_palm_;
   PhaseRef track_phase_;
+  GraspToolFn grasp_tool_;
   control::CloseTrigger trigger_;
   std::optional<Eigen::Vector3d> p_world_skeleton_start_;
   /// Onto a palm tracked from below the over-palm height (to-human tracks it from beside, level

@@ -18,7 +18,78 @@ namespace {
 /// higher once the giver's hand blocked a grasp (Blackboard::grasp_raise_m).
 Eigen::Vector3d gripOffset(const PhaseContext& ctx, const PhaseInputs&) {
   return ctx.board.T_world_home.linear().col(2) * ctx.gripper.grasp_depth_m +
-         Eigen::Vector3d::UnitZ() * ctx.board.grasp_raise_m;
+         Eigen::Vector3d::UnitZ() * std::max(ctx.board.grasp_raise_m, ctx.board.grasp_lift_m);
+}
+
+/// Whether the arm reaches the tcp at `p_world_tcp` with the tool at `R_world_tool`: the wrist
+/// centre (J5, the tool axis's last joint before the flange) within the upper arm and forearm's
+/// length of the shoulder (J2), less EngineSettings::stretch_margin_m (the resolved-rate law
+/// crawls through the stretched elbow's singularity).
+bool withinStretch(const PhaseContext& ctx, const Eigen::Matrix3d& R_world_tool,
+                   const Eigen::Vector3d& p_world_tcp) {
+  const auto& j = ctx.model.joints;
+  const double wrist_to_tcp =
+      j[5].pivot_parent_m.norm() + ctx.model.T_flange_tcp.translation().norm();
+  const double stretch =
+      j[2].pivot_parent_m.norm() + j[3].pivot_parent_m.norm() + j[4].pivot_parent_m.norm();
+  const Eigen::Vector3d p_shoulder = j[0].pivot_parent_m + j[1].pivot_parent_m;
+  const Eigen::Vector3d p_wrist = p_world_tcp - R_world_tool.col(2) * wrist_to_tcp;
+  return (p_wrist - p_shoulder).norm() <= stretch - ctx.settings.stretch_margin_m;
+}
+
+/// A giver holds a short object by its lower part, the hand beside it with the fingers toward
+/// the robot, and offers its free top (000 Fig. 3). The horizontal tool's body reaches
+/// body_below_axis_m under the tool axis, right behind the pads: on a short object it meets
+/// the hand's upper edge before the pads reach the object's middle (a shallow grasp on its
+/// front that squeezes a round object out: population 2026, the pill bottle, cups, mug, spice
+/// jar, grasp errors of −2 to −5.5 cm along the tool axis). 000 Eq. 4 asks only for the pads'
+/// height of free grasp area; the raise of a blocked approach (grasp_raise_m) gets the pads,
+/// not the body, over the hand. Pitched down, the body rises behind the pads while their tips
+/// sink: at tan(pitch) = (body_below_axis − pad_depth/2) / pad_length the pads' lower front
+/// corner and the body's lower front edge lie level — the lowest the gripper reaches under
+/// its tcp, least — and the tcp goes just high enough over the hand's edge (the skeleton's hand
+/// joint and half a hand's breadth) for that to clear it, and for the body's front face to
+/// pass over the object's top (the perceived grasp point lies grip_below_top_m under it).
+/// Nothing pitched when the horizontal tool, raised as far as a blocked approach raises it,
+/// clears the hand, or with no tracked hand. The pitch comes from the gripper model only; the
+/// height from the object's grasp point and the tracked hand (003 §IV-A: the hand pose from
+/// the skeleton).
+void graspOverHand(PhaseContext& ctx, const PhaseInputs& in) {
+  const auto& hand = in.target->p_world_skeleton_hand;
+  if (!hand)
+    return;
+  const control::GripperModel& g = ctx.gripper;
+  const double hand_top_z = hand->z() + ctx.settings.giver_hand_half_breadth_m;
+  const double grasp_z = ctx.board.p_world_grasp.z();
+  if (grasp_z + ctx.settings.max_grasp_raise_m - g.body_below_axis_m >= hand_top_z)
+    return;
+  const double half_pad = 0.5 * g.pad_length_m;
+  const double pitch = std::atan2(g.body_below_axis_m - 0.5 * g.pad_depth_m, g.pad_length_m);
+  const double c = std::cos(pitch), s = std::sin(pitch);
+  // The gripper's lowest point under the tcp (pads' lower tip, the body's lower front edge).
+  const double drop =
+      std::max(half_pad * s + 0.5 * g.pad_depth_m * c, g.body_below_axis_m * c - half_pad * s);
+  const double over_hand = hand_top_z + ctx.settings.over_hand_clearance_m + drop - grasp_z;
+  // The body's front face (half a pad behind the tcp) crosses the object's near face this far
+  // above the tcp, the tcp grasp_depth past it: it must pass over the object's top.
+  const double corner_back = half_pad * c + g.body_below_axis_m * s - g.grasp_depth_m;
+  const double face_over_near = half_pad * s - g.body_below_axis_m * c + corner_back * c / s;
+  const double over_top = g.grip_below_top_m + ctx.settings.over_hand_clearance_m - face_over_near;
+  // Never above the object's top: there the pads would hold nothing.
+  const double lift = std::clamp(std::max(over_hand, over_top), 0.0, g.grip_below_top_m);
+  // Pitched, the wrist sits higher and farther out than with the tool level: the grasp and the
+  // lift out of the hand (liftBack) must stay within the arm's stretch, else stay level (a hand
+  // held high: population 2026, the pitched lift stalled at full stretch).
+  const Eigen::Matrix3d R = pitchedDown(ctx.board.T_world_home.linear(), pitch);
+  Eigen::Vector3d p_tcp = ctx.board.p_world_grasp + gripOffset(ctx, in);
+  p_tcp.z() += lift - ctx.board.grasp_raise_m;
+  Eigen::Vector3d p_lift = p_tcp;
+  p_lift.x() = std::min(p_lift.x(), ctx.board.T_world_home.translation().x());
+  p_lift.z() += ctx.settings.waypoints.lift_with_object_m;
+  if (!withinStretch(ctx, R, p_tcp) || !withinStretch(ctx, R, p_lift))
+    return;
+  ctx.board.grasp_pitch_rad = pitch;
+  ctx.board.grasp_lift_m = lift;
 }
 
 /// Where find looks for the held object, from the body tracker's hand: a giver holds it by its
@@ -117,10 +188,14 @@ class WaitReleasePhase : public Phase {
 Eigen::Isometry3d abovePlace(const PhaseContext& ctx, const PhaseInputs&, double clearance_m) {
   const PlaceInfo& place = ctx.task.place;
   const double yaw = std::atan2(place.p_world.y(), place.p_world.x());
-  const Eigen::Matrix3d R = turnedTool(ctx.board.T_world_home.linear(), yaw);
+  // Pitched as it grasped (Blackboard::grasp_pitch_rad): the object stays upright.
+  const Eigen::Matrix3d R =
+      pitchedDown(turnedTool(ctx.board.T_world_home.linear(), yaw), ctx.board.grasp_pitch_rad);
   const HeldObjectOffsets held = heldObjectOffsets(ctx.gripper, ctx.task.object.size_m);
-  Eigen::Vector3d p = place.p_world - R.col(2) * held.ahead_m;
-  p.z() += held.below_m + clearance_m;
+  Eigen::Vector3d ahead = R.col(2);
+  ahead.z() = 0.0;
+  Eigen::Vector3d p = place.p_world - ahead.normalized() * held.ahead_m;
+  p.z() += held.below_m + ctx.board.grasp_lift_m + clearance_m;
   return makePose(R, p);
 }
 
@@ -128,7 +203,7 @@ Eigen::Isometry3d liftBack(const PhaseContext& ctx, const PhaseInputs& in) {
   Eigen::Vector3d p = in.arm->T_world_tcp.translation();
   p.x() = std::min(p.x(), ctx.board.T_world_home.translation().x());
   p.z() += ctx.settings.waypoints.lift_with_object_m;
-  return makePose(ctx.board.T_world_home.linear(), p);
+  return makePose(pitchedDown(ctx.board.T_world_home.linear(), ctx.board.grasp_pitch_rad), p);
 }
 
 Eigen::Isometry3d overPlace(const PhaseContext& ctx, const PhaseInputs& in) {
@@ -180,7 +255,8 @@ PhaseList fromHumanPhases() {
   const PhaseRef track =
       phases.add<TrackPhase>("track-object", announce::kSeeObjectKeepStill,
                              perception::Goal::CarriedObject, &trackOffset, find);
-  phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false, track);
+  phases.add<ApproachPhase>("approach", perception::Goal::CarriedObject, &gripOffset, false, track,
+                            &graspOverHand);
   phases.add<ClosePhase>(true, perception::Goal::CarriedObject, track);
   phases.add<WaitReleasePhase>(track);
   phases.add<MovePhase>("lift", nullptr, &liftBack, &EngineSettings::leave_speed_m_s,

@@ -162,8 +162,8 @@ void TestEngineEpisodes::cleanupTestCase() {
       e.size() % 2 ? e[e.size() / 2] : 0.5 * (e[e.size() / 2 - 1] + e[e.size() / 2]);
   qInfo("final error at the grasp, %zu successful truth episodes: median %.1f mm (%.1f–%.1f)",
         e.size(), median * 1e3, e.front() * 1e3, e.back() * 1e3);
-  // Issue 18, open: 6.0 mm since the find and close changes of this issue (4.2 mm before).
-  QEXPECT_FAIL("", "issue 18 (open): the catalogue's median grasp error is 6.0 mm", Continue);
+  // Issue 18: 6.0 mm after its find and close changes (4.2 mm before); 3.2 mm since short held
+  // objects are grasped pitched over the giver's hand (their level grasps stopped short on it).
   QVERIFY2(median <= 0.005, QByteArray::number(median * 1e3) + " mm");
 }
 
