@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -493,9 +494,24 @@ std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(
   const vision::ObjectEntry* entry = database_->find(std::to_string(d.object_id));
   if (entry == nullptr)
     return std::nullopt;
+  const Eigen::Isometry3d& T = frame.T_world_camera;
+  if (d.solid) {
+    // The solid detector's top centre and footprint axes; the sides from the database (the
+    // object is known once it fits), a cylinder's radius.
+    const vision::SurfaceDetection::Solid& s = *d.solid;
+    const Eigen::Vector3d long_axis = T.linear() * s.long_axis_camera;
+    const double long_m =
+        entry->solid ? std::max(entry->solid->size_m.x(), entry->solid->size_m.y()) : s.long_side_m;
+    const double short_m = entry->solid
+                               ? std::min(entry->solid->size_m.x(), entry->solid->size_m.y())
+                               : s.short_side_m;
+    return T.inverse() * nearFaceGrip(T * s.p_camera_top_centre, long_axis, long_m, short_m,
+                                      s.cylinder, s.height_m);
+  }
   std::optional<double> height_m;
   double radius_m = 0.0;
-  if (const auto box = vision::boxSizeOf(*entry))
+  const std::optional<Eigen::Vector3d> box = vision::boxSizeOf(*entry);
+  if (box)
     height_m = box->z();
   for (const vision::ObjectView& v : entry->views) {
     if (v.radius_m > 0.0 && v.height_m > 0.0) {
@@ -506,21 +522,75 @@ std::optional<Eigen::Vector3d> VisionPerception::surfaceGraspCentre(
   }
   if (!height_m)
     return std::nullopt;
+  if (box && !d.on_axis && (d.face == "top" || d.face == "end" || d.face == "side")) {
+    // A box's matched face and θz give the whole box: its x axis's yaw is θz + π/2 for the top
+    // and end views (their image x is the object's −y), θz for the side (sim/tools/
+    // render_object_images.cpp), modulo π as the prints repeat on opposite faces. The pads go
+    // on the face toward the robot's base, whichever face matched: the top's centre is the
+    // box's axis, and a grip there went in half the box too deep (the shoe box's 15 cm).
+    const double yaw_x = d.face == "side" ? d.theta_z_rad : d.theta_z_rad + 0.5 * std::numbers::pi;
+    const Eigen::Vector3d x_axis(std::cos(yaw_x), std::sin(yaw_x), 0.0);
+    const Eigen::Vector3d y_axis(-x_axis.y(), x_axis.x(), 0.0);
+    Eigen::Vector3d p_world_top = T * d.p_camera_centre;
+    if (d.face != "top") {
+      // The matched side's centre at mid-height: back across the box to its axis, then up.
+      const Eigen::Vector3d& n = d.face == "end" ? x_axis : y_axis;
+      const double half_n = 0.5 * (d.face == "end" ? box->x() : box->y());
+      Eigen::Vector3d to_camera = T.translation() - p_world_top;
+      to_camera.z() = 0.0;
+      const Eigen::Vector3d n_out = n.dot(to_camera) >= 0.0 ? n : Eigen::Vector3d(-n);
+      Eigen::Vector3d radial = p_world_top;
+      radial.z() = 0.0;
+      // The face toward the robot's base is where the pads go: its centre, as seen, stays.
+      if (radial.norm() > 1e-6 &&
+          -n_out.dot(radial.normalized()) > std::cos(std::numbers::pi / 4)) {
+        const double rise_m = std::max(0.0, *height_m / 2 - settings_.grip_below_top_m);
+        return d.p_camera_centre + T.linear().transpose() * Eigen::Vector3d(0.0, 0.0, rise_m);
+      }
+      p_world_top += -half_n * n_out + Eigen::Vector3d(0.0, 0.0, *height_m / 2);
+    }
+    const bool x_longer = box->x() >= box->y();
+    return T.inverse() * nearFaceGrip(p_world_top, x_longer ? x_axis : y_axis,
+                                      std::max(box->x(), box->y()), std::min(box->x(), box->y()),
+                                      false, *height_m);
+  }
   // The pads' centre grip_below_top_m below the top: the detector's point is the matched
   // face's centre, at mid-height on a side (or a label), on the top for a top.
   const double below_top_m = settings_.grip_below_top_m;
   const double rise_m = d.face == "top" ? -below_top_m : std::max(0.0, *height_m / 2 - below_top_m);
-  const Eigen::Matrix3d R_camera_world = frame.T_world_camera.linear().transpose();
+  const Eigen::Matrix3d R_camera_world = T.linear().transpose();
   Eigen::Vector3d p = d.p_camera_centre + R_camera_world * Eigen::Vector3d(0.0, 0.0, rise_m);
   // A label's point is the cylinder's axis; the pads go in from its near side, which faces
   // the robot's base (the table pick comes radially, as pickPose does): one radius toward it.
   if (d.on_axis && radius_m > 0.0) {
-    Eigen::Vector3d radial = frame.T_world_camera * p;
+    Eigen::Vector3d radial = T * p;
     radial.z() = 0.0;
     if (radial.norm() > 1e-6)
       p -= R_camera_world * (radius_m * radial.normalized());
   }
   return p;
+}
+
+Eigen::Vector3d VisionPerception::nearFaceGrip(const Eigen::Vector3d& p_world_top_centre,
+                                               const Eigen::Vector3d& long_axis_world,
+                                               double long_m, double short_m, bool cylinder,
+                                               double height_m) const {
+  // As the pick comes: radially from the robot's base (pickPose), the tool level. The pads'
+  // centre goes on the near face, where the engine's grasp depth is counted from (gripper.json:
+  // grasp_depth_m past the near face), grip_below_top_m below the top (or at mid-height on an
+  // object lower than twice that) — as the truth perception's grasp centre.
+  Eigen::Vector3d radial(p_world_top_centre.x(), p_world_top_centre.y(), 0.0);
+  if (radial.norm() < 1e-6)
+    radial = Eigen::Vector3d::UnitX();
+  radial.normalize();
+  double toward_base_m = 0.5 * short_m;  // a cylinder's radius
+  if (!cylinder) {
+    Eigen::Vector3d a(long_axis_world.x(), long_axis_world.y(), 0.0);
+    const double c = a.norm() > 1e-9 ? std::abs(radial.dot(a.normalized())) : 1.0;
+    toward_base_m = 0.5 * (c * long_m + std::sqrt(std::max(0.0, 1.0 - c * c)) * short_m);
+  }
+  const double below_top_m = std::min(settings_.grip_below_top_m, 0.5 * height_m);
+  return p_world_top_centre - toward_base_m * radial - below_top_m * Eigen::Vector3d::UnitZ();
 }
 
 void VisionPerception::loadFreeHand(const CameraFrame& frame) {
@@ -608,6 +678,11 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
     return;
   }
   const Eigen::Vector3d p_world = frame.T_world_camera * d.p_camera_centre;
+  // Hits agree by where the pads would go: the SIFT views' face centres and the solid's top
+  // centre are different points of one object (a printed object is found by either).
+  const std::optional<Eigen::Vector3d> p_grip = surfaceGraspCentre(d, frame);
+  const Eigen::Vector3d p_world_agree =
+      frame.T_world_camera * (p_grip ? *p_grip : d.p_camera_centre);
   if (request.p_world_expected &&
       (p_world - *request.p_world_expected).norm() > settings_.surface_expected_gate_m) {
     surface_agreeing_ = 0;
@@ -615,9 +690,9 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
     return;
   }
   const bool agrees = surface_agreeing_ > 0 &&
-                      (p_world - p_world_surface_last_).norm() <= settings_.surface_agree_m;
+                      (p_world_agree - p_world_surface_last_).norm() <= settings_.surface_agree_m;
   surface_agreeing_ = agrees ? surface_agreeing_ + 1 : 1;
-  p_world_surface_last_ = p_world;
+  p_world_surface_last_ = p_world_agree;
   if (!depth_.empty() && d.mask.size() == depth_.size())
     addToExclusion(d.mask, frame, p_world);
   if (surface_agreeing_ < settings_.surface_confirm_frames) {
@@ -626,10 +701,29 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
     return;
   }
   setTarget(d.p_camera_centre, VisionStatus::ObjectOnSurface, "surface");
-  if (const auto p_grip = surfaceGraspCentre(d, frame))
+  if (p_grip)
     out_.p_camera_grasp_centre = *p_grip;
-  // Eq. 4 on the object's visible outline (common to both tasks, 000 Fig. 3 and 7).
-  if (!depth_.empty() && d.mask.size() == depth_.size()) {
+  // Eq. 4 (common to both tasks, 000 Fig. 3 and 7). On a measured solid: its width across the
+  // fingers — the footprint across the radial pick — and its height above the table, in metres
+  // (the outline seen obliquely from the table view adds the top face to the rows: the 3.5 cm
+  // soap bar's would be "taller" than Grip_height).
+  if (d.solid) {
+    const Eigen::Isometry3d& T = frame.T_world_camera;
+    const Eigen::Vector3d p_world_top = T * d.solid->p_camera_top_centre;
+    Eigen::Vector3d radial(p_world_top.x(), p_world_top.y(), 0.0);
+    Eigen::Vector3d long_axis = T.linear() * d.solid->long_axis_camera;
+    long_axis.z() = 0.0;
+    if (radial.norm() > 1e-6 && long_axis.norm() > 1e-6) {
+      const double s = std::abs(radial.normalized().cross(long_axis.normalized()).z());
+      const double across_m =
+          d.solid->cylinder ? d.solid->short_side_m
+                            : s * d.solid->long_side_m +
+                                  std::sqrt(std::max(0.0, 1.0 - s * s)) * d.solid->short_side_m;
+      const vision::GripperGeometry& g = settings_.wrist.gripper;
+      out_.graspable = across_m < g.grip_width_m && d.solid->height_m >= g.grip_height_m;
+      out_.object_width_m = across_m;
+    }
+  } else if (!depth_.empty() && d.mask.size() == depth_.size()) {
     const vision::GraspArea ga = vision::measureGraspArea(d.mask, depth_, frame.intrinsics,
                                                           settings_.wrist.gripper, grasp_ws_);
     if (ga.object_width_m > 0.0) {

@@ -9,10 +9,11 @@
 //  - LoadFreeHand (to-human delivery): the skin detector's open palm (002), else the wrist
 //    model's hand (its mask's middle point) when colour fails (dark, gloves);
 //  - SurfaceObject (to-human pick): the SIFT detector on the object database, for
-//    request.object_id only; since a single view is right only about half the time
-//    (docs/vision.md), a hit is reported once a few consecutive hits agree in the world;
-//    the person's arms (the receiver's beside the table) are kept out of the body check as
-//    thin parts (BodyProximityParams::min_body_extent_m);
+//    request.object_id only — for an object without a print, its solid (size, shape, colour
+//    against the table; solid_object_detector.h); since a single view is right only about half the
+//    time (docs/vision.md), a hit is reported once a few consecutive hits agree in the world; the
+//    person's arms (the receiver's beside the table) are kept out of the body check as thin parts
+//    (BodyProximityParams::min_body_extent_m);
 //  - None: no target; the wrist model's arm shape is kept out of the body check, and so are
 //    thin parts (arms, hands).
 // Candidates far from request.p_world_expected (else from this perception's own recent track
@@ -139,6 +140,10 @@ class VisionPerception : public Perception {
                ? &d
                : nullptr;
   }
+  /// The surface detector's last result, whatever it was (diagnostics).
+  const vision::SurfaceDetection& surfaceDetectionAny() const { return surface_.last(); }
+  /// The solid detector's regions on the last SurfaceObject frame (an untextured target).
+  const std::vector<vision::SolidRegion>& surfaceRegions() const { return surface_.solidRegions(); }
   const FingersInGraspArea& fingersCheck() const { return fingers_; }
   /// The last check's window, faces and in-front pixels (diagnostics).
   const FingersWorkspace& fingersWorkspace() const { return fingers_ws_; }
@@ -183,6 +188,11 @@ class VisionPerception : public Perception {
   /// Where the pads go on a surface object (camera frame): nothing without its height.
   std::optional<Eigen::Vector3d> surfaceGraspCentre(const vision::SurfaceDetection& d,
                                                     const CameraFrame& frame) const;
+  /// The pads' centre on an upright object whose top centre, footprint (long side's axis) and
+  /// height are known: on the face toward the robot's base, below the top (world frame).
+  Eigen::Vector3d nearFaceGrip(const Eigen::Vector3d& p_world_top_centre,
+                               const Eigen::Vector3d& long_axis_world, double long_m,
+                               double short_m, bool cylinder, double height_m) const;
   /// A detector's point may be the target: in front of the camera and, when the target is
   /// expected somewhere, within expected_gate_m of it. Otherwise says why in `why`.
   bool admissible(const Eigen::Vector3d& p_camera,

@@ -1,6 +1,7 @@
-// handover-object-images: renders the textured catalogue objects from the simulator, face by
-// face, as fronto-parallel photographs with a known metric size: the images the surface
-// detector's object database (000 §3A, Fig. 6) is computed from.
+// handover-object-images: renders every catalogue object from the simulator, face by face, as
+// fronto-parallel photographs with a known metric size: the images the surface detector's
+// object database (000 §3A, Fig. 6) is computed from — and the workcell's table top, the white
+// reference the objects' colours are taken against (face "surface").
 //
 //   handover-object-images [--out DIR]      (default: <resources>/object_db/images)
 //
@@ -10,6 +11,11 @@
 // wear the same print. An upright cylinder's caps are plain, so it gets its label instead: its
 // whole side unwrapped, which is the texture itself as the renderer samples it (face "label",
 // radius_m and margin_px: see ObjectDatabase::addCylinderLabel); the detector solves PnP on it.
+// An untextured object ("plain": 1; no print for SIFT) gives its faces as rendered — a box its
+// top, end and side, a cylinder its cap ("top", the bounding square of the disc) and its side
+// seen square-on ("side", 2r × height) — for its size and colour (ObjectDatabase::addPlainImage).
+// "reference_surface" names the table top's image, rendered as the objects' tops are (from
+// above, the same light), beside the objects' spots.
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -28,6 +34,7 @@
 #include "sim/render/textures.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/scenario.h"
+#include "sim/world/scene_layout.h"
 #include "sim/world/sim_world.h"
 
 namespace {
@@ -121,6 +128,20 @@ FaceImage cylinderLabel(const ObjectSpec& spec) {
   return {"label", wrapped, circumference, h, kLabelMarginPx};
 }
 
+/// The table top seen square-on from above, `size_m` across, centred on a spot clear of the
+/// objects (kTableSpots, sim/world/sim_world.cpp) and the place markers (scene_layout.cpp).
+cv::Mat tableSurface(SimWorld& world, double size_m) {
+  const Eigen::Vector3d centre(0.35, 0.72, kTableTopZ);
+  const double distance = 525.0 * size_m / (kFillFraction * 480.0);
+  RgbdFrame frame;
+  const Eigen::Vector3d right = Eigen::Vector3d::UnitX(), down = Eigen::Vector3d::UnitY();
+  world.renderFrom(cameraWithAxes(centre + distance * Eigen::Vector3d::UnitZ(), right, -down),
+                   frame);
+  const Eigen::Vector3d r = 0.5 * size_m * right, u = 0.5 * size_m * down;
+  return rectify(frame, {centre - r + u, centre + r + u, centre + r - u, centre - r - u}, size_m,
+                 size_m);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -142,9 +163,8 @@ int main(int argc, char** argv) {
       throw std::runtime_error("cannot write " + (out / "images.yml").string());
     index << "format" << 1 << "images"
           << "[";
+    bool surface_written = false;
     for (const ObjectSpec& spec : catalog) {
-      if (!spec.textured)
-        continue;
       Scenario scenario = loadScenario("natural-receiver");  // to-human: the object stands
       scenario.object = std::to_string(spec.id);             // on the table
       scenario.lighting = "normal";
@@ -158,9 +178,27 @@ int main(int argc, char** argv) {
       // A box's three face pairs (opposite faces wear the same print): the top, the end facing
       // the robot (object −x: standingOnTable turns objects to face the base) and the side
       // (−y). An upright cylinder's caps are plain: only its label.
+      if (!surface_written) {
+        const std::string file = "surface.png";
+        if (!cv::imwrite((out / file).string(), tableSurface(world, 0.1)))
+          throw std::runtime_error("cannot write " + (out / file).string());
+        std::cout << file << ": the table top\n";
+        surface_written = true;
+      }
       std::vector<FaceImage> faces;
       double radius_m = 0.0;
-      if (spec.shape == ObjectShape::Box) {
+      if (!spec.textured) {
+        // No print: the faces as rendered, for the solid's size and colour.
+        const Eigen::Vector3d up_top = Eigen::Vector3d::UnitX(), up = Eigen::Vector3d::UnitZ();
+        faces.push_back(boxFace(world, spec, "top", Eigen::Vector3d::UnitZ(), up_top));
+        if (spec.shape == ObjectShape::Box) {
+          faces.push_back(boxFace(world, spec, "end", -Eigen::Vector3d::UnitX(), up));
+          faces.push_back(boxFace(world, spec, "side", -Eigen::Vector3d::UnitY(), up));
+        } else {
+          faces.push_back(boxFace(world, spec, "side", -Eigen::Vector3d::UnitX(), up));
+          radius_m = spec.size_m.x() / 2;
+        }
+      } else if (spec.shape == ObjectShape::Box) {
         faces.push_back(
             boxFace(world, spec, "top", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()));
         faces.push_back(
@@ -181,12 +219,19 @@ int main(int argc, char** argv) {
               << "width_m" << face.width_m << "height_m" << face.height_m << "radius_m" << radius_m;
         if (face.margin_px > 0)
           index << "margin_px" << face.margin_px;
+        if (!spec.textured)
+          index << "plain" << 1;
         index << "}";
         std::cout << file << " " << face.bgr.cols << "x" << face.bgr.rows << " px, "
                   << face.width_m * 1000 << " x " << face.height_m * 1000 << " mm\n";
       }
     }
     index << "]";
+    index << "reference_surface"
+          << "{"
+          << "file"
+          << "surface.png"
+          << "width_m" << 0.1 << "height_m" << 0.1 << "}";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "handover-object-images: " << e.what() << "\n";

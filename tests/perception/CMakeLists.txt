@@ -26,3 +26,10 @@ handover_add_test(test_fingers_in_grasp_area SOURCES test_fingers_in_grasp_area.
 # Debugging aid, not a test: SF_hand's cue over a set of scenario files (people, objects, light).
 add_executable(sfhand_sweep sfhand_sweep.cpp)
 target_link_libraries(sfhand_sweep PRIVATE perception_fixture handover_sim_link)
+# Every catalogue object found on the table (the to-human pick), in every light preset: the
+# object database's solids and the solid detector through VisionPerception.
+handover_add_test(test_surface_solids SOURCES test_surface_solids.cpp
+  LIBS perception_fixture handover_sim_link LABELS slow TIMEOUT 1200)
+# Exploration aid, not a test: what the solid detector measures of every catalogue object.
+add_executable(explore_solids explore_solids.cpp)
+target_link_libraries(explore_solids PRIVATE vision_scene handover_vision_surface handover_task)

@@ -456,10 +456,18 @@ void TestPerceptionVision::surfaceObjectIsConfirmedBeforeReported() {
   scene.view(test::cameraAbove(top, 0.6, 0.5), view);
   for (int k = 0; k < 4; ++k)
     QCOMPARE(p.perceive(r, view.frame).packet.status, VisionStatus::Lost);
-  r.object_id = 12;  // purple-box: textureless, not in the database
-  const Percept& absent = p.perceive(r, view.frame);
-  QCOMPARE(absent.packet.status, VisionStatus::Lost);
-  QVERIFY2(absent.reason.find("not in the database") != std::string::npos, absent.reason.c_str());
+  // purple-box: textureless, in the database by its solid (solid_object_detector.h), and not
+  // on this table: never another object instead, with the reason.
+  r.object_id = 12;
+  for (int k = 0; k < 4; ++k) {
+    const Percept& absent = p.perceive(r, view.frame);
+    QCOMPARE(absent.packet.status, VisionStatus::Lost);
+    QVERIFY2(absent.reason.find("fits the object") != std::string::npos, absent.reason.c_str());
+  }
+  r.object_id = 99;
+  const Percept& unknown = p.perceive(r, view.frame);
+  QCOMPARE(unknown.packet.status, VisionStatus::Lost);
+  QVERIFY2(unknown.reason.find("not in the database") != std::string::npos, unknown.reason.c_str());
 }
 
 void TestPerceptionVision::nearestBodyPointIsTheBodyNotTheArm() {

@@ -7,6 +7,7 @@ add_library(handover_vision_surface STATIC
   object_database.cpp object_database.h
   quad_checks.cpp quad_checks.h
   sift_features.cpp sift_features.h
+  solid_object_detector.cpp solid_object_detector.h
   surface_detection.h
   surface_object_detector.cpp surface_object_detector.h
   surface_params.h

@@ -11,6 +11,7 @@ bool findCandidateRegions(const cv::Mat1f& depth_m, const CameraIntrinsics& K,
                           const CandidateParams& params, CandidateWorkspace& ws,
                           std::vector<cv::Rect>& regions) {
   regions.clear();
+  ws.has_plane = false;
   const int g = std::max(1, params.grid_px);
   const int gw = depth_m.cols / g, gh = depth_m.rows / g;
   ws.points.clear();
@@ -44,7 +45,10 @@ bool findCandidateRegions(const cv::Mat1f& depth_m, const CameraIntrinsics& K,
     if (nrm.norm() < 1e-6f)
       continue;
     nrm.normalize();
-    if (nrm.z() > 0.0f)  // toward the camera: "above" the plane is then n·p < d
+    // Away from the camera (+z is the optical axis): the camera's side of the plane, "above"
+    // it, is then n·p < d, and a height is d − n·p. (It was turned toward the camera, which
+    // made every height negative: no region was ever found, and SIFT searched the whole frame.)
+    if (nrm.z() < 0.0f)
       nrm = -nrm;
     const float d = nrm.dot(a);
     int count = 0;
@@ -77,6 +81,9 @@ bool findCandidateRegions(const cv::Mat1f& depth_m, const CameraIntrinsics& K,
   if (nrm.dot(best_n) < 0.0f)
     nrm = -nrm;
   const float d = nrm.dot(mean);
+  ws.has_plane = true;
+  ws.plane_n = nrm;
+  ws.plane_d = d;
 
   ws.above.create(gh, gw);
   ws.above.setTo(0);

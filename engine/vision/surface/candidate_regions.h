@@ -31,6 +31,11 @@ struct CandidateWorkspace {
   cv::Mat1b above;
   cv::Mat labels, stats, centroids;
   std::mt19937 rng{12345};
+  /// The last call's plane n·p = plane_d (camera frame; "above" it is n·p < plane_d, n pointing
+  /// away from the camera), when has_plane.
+  bool has_plane = false;
+  Eigen::Vector3f plane_n = Eigen::Vector3f::Zero();
+  float plane_d = 0.0f;
 };
 
 /// Fills `regions` with the padded boxes (frame pixels) of what stands on the dominant plane.

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "engine/vision/frame_check.h"
+#include "engine/vision/surface/upright_pose.h"
 
 namespace handover::vision {
 namespace {
@@ -64,7 +65,52 @@ void writeAtomically(const std::filesystem::path& file, WriteFn&& write) {
   }
 }
 
+/// The view's outline filled, in its image's pixels.
+cv::Mat1b outlineMask(const ObjectView& view) {
+  cv::Mat1b mask(view.image_size, 0);
+  std::vector<cv::Point> poly;
+  for (const cv::Point2f& p : view.outline_px)
+    poly.emplace_back(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+  if (poly.size() >= 3)
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, 255);
+  return mask;
+}
+
 }  // namespace
+
+cv::Vec3f medianBgr(const cv::Mat& bgr, const cv::Mat& mask) {
+  // Per channel, from a histogram: the median ignores a specular highlight and the few pixels
+  // of an outline's edge that show what lies behind.
+  int hist[3][256] = {};
+  long n = 0;
+  for (int v = 0; v < bgr.rows; ++v) {
+    const auto* px = bgr.ptr<cv::Vec3b>(v);
+    const unsigned char* m = mask.empty() ? nullptr : mask.ptr<unsigned char>(v);
+    for (int u = 0; u < bgr.cols; ++u) {
+      if (m != nullptr && m[u] == 0)
+        continue;
+      for (int c = 0; c < 3; ++c)
+        ++hist[c][px[u][c]];
+      ++n;
+    }
+  }
+  cv::Vec3f out(0.0f, 0.0f, 0.0f);
+  if (n == 0)
+    return out;
+  for (int c = 0; c < 3; ++c) {
+    // Interpolated within the median's bin: a dark frame's channels are a few levels deep.
+    long below = 0;
+    for (int b = 0; b < 256; ++b) {
+      if (2 * (below + hist[c][b]) >= n) {
+        const double frac = hist[c][b] > 0 ? (0.5 * n - below) / hist[c][b] : 0.5;
+        out[c] = static_cast<float>(b - 0.5 + std::clamp(frac, 0.0, 1.0));
+        break;
+      }
+      below += hist[c][b];
+    }
+  }
+  return out;
+}
 
 std::array<cv::Point2f, 4> ObjectView::imageCorners() const {
   const auto w = static_cast<float>(image_size.width), h = static_cast<float>(image_size.height);
@@ -118,6 +164,12 @@ void ObjectDatabase::buildIndex(ObjectEntry& entry) {
       entry.row_feature.push_back(i);
     }
   }
+  entry.all_descriptors.release();
+  entry.index.reset();
+  for (auto it = blocks.begin(); it != blocks.end();)
+    it = it->empty() ? blocks.erase(it) : it + 1;
+  if (blocks.empty())
+    return;  // an untextured object: found by its solid only
   cv::vconcat(blocks, entry.all_descriptors);
   // 4 randomised kd-trees: FLANN's usual choice for SIFT (Muja & Lowe). Their randomness
   // comes from cv::theRNG(), the thread's global generator: seeded here, so that the trees, and
@@ -169,9 +221,95 @@ void ObjectDatabase::addImage(int id, const std::string& name, const std::string
     const cv::Moments m = cv::moments(mask, true);
     view.centre_px = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
   }
+  view.median_bgr = medianBgr(bgr, outlineMask(view));
   ObjectEntry& entry = entryFor(id, name);
+  if (!entry.views.empty() && entry.views.front().plain())
+    throw std::invalid_argument("'" + name +
+                                "' has plain views: it cannot also have textured ones");
   entry.views.push_back(std::move(view));
   buildIndex(entry);
+  updateSolid(entry);
+}
+
+void ObjectDatabase::addPlainImage(int id, const std::string& name, const std::string& face,
+                                   const cv::Mat& bgr, double width_m, double height_m,
+                                   const std::string& image_file, double radius_m) {
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw std::invalid_argument("image of '" + name + "' is empty or not 8-bit BGR");
+  if (!(width_m > 0.0) || !(height_m > 0.0) || radius_m < 0.0)
+    throw std::invalid_argument("image of '" + name + "' needs a metric size > 0");
+  ObjectView view;
+  view.face = face;
+  view.image_file = image_file;
+  view.image_size = bgr.size();
+  view.width_m = width_m;
+  view.height_m = height_m;
+  view.radius_m = radius_m;
+  view.centre_px = {bgr.cols / 2.0f, bgr.rows / 2.0f};
+  if (radius_m > 0.0 && face == "top") {
+    // A cylinder's cap: the disc inscribed in the image.
+    constexpr int kSides = 32;
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / kSides;
+      view.outline_px.emplace_back(static_cast<float>(bgr.cols / 2.0 * (1.0 + std::cos(a))),
+                                   static_cast<float>(bgr.rows / 2.0 * (1.0 + std::sin(a))));
+    }
+  } else {
+    const auto c = view.imageCorners();
+    view.outline_px.assign(c.begin(), c.end());
+  }
+  view.median_bgr = medianBgr(bgr, outlineMask(view));
+  ObjectEntry& entry = entryFor(id, name);
+  if (entry.textured())
+    throw std::invalid_argument("'" + name +
+                                "' has textured views: it cannot also have plain ones");
+  entry.views.push_back(std::move(view));
+  buildIndex(entry);
+  updateSolid(entry);
+}
+
+void ObjectDatabase::setReferenceSurface(const cv::Mat& bgr, const std::string& image_file) {
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw std::invalid_argument("the reference surface's image is empty or not 8-bit BGR");
+  surface_bgr_ = medianBgr(bgr);
+  surface_image_file_ = image_file;
+}
+
+void ObjectDatabase::updateSolid(ObjectEntry& entry) {
+  entry.solid.reset();
+  ObjectSolid solid;
+  const ObjectView* top = nullptr;
+  const ObjectView* round = nullptr;  // a cylinder's label or side: its diameter and height
+  for (const ObjectView& v : entry.views) {
+    if (v.face == "top")
+      top = &v;
+    if (v.radius_m > 0.0 && v.face != "top")
+      round = &v;
+  }
+  if (round != nullptr) {
+    solid.cylinder = true;
+    solid.size_m = {2.0 * round->radius_m, 2.0 * round->radius_m, round->height_m};
+  } else if (const auto box = boxSizeOf(entry)) {
+    solid.size_m = *box;
+  } else {
+    return;
+  }
+  if (top != nullptr && top->hasColour()) {
+    solid.median_bgr = top->median_bgr;
+  } else {
+    // Weighted by the views' areas: a box's large faces show most of it.
+    double w = 0.0;
+    cv::Vec3d sum(0.0, 0.0, 0.0);
+    for (const ObjectView& v : entry.views)
+      if (v.hasColour()) {
+        const double a = v.hasMetricSize() ? v.width_m * v.height_m : 1.0;
+        sum += a * cv::Vec3d(v.median_bgr);
+        w += a;
+      }
+    if (w > 0.0)
+      solid.median_bgr = cv::Vec3f(sum / w);
+  }
+  entry.solid = solid;
 }
 
 void ObjectDatabase::extractFeatures(const cv::Mat& gray, const cv::Mat& mask, ObjectView& view,
@@ -255,9 +393,14 @@ void ObjectDatabase::addCylinderLabel(int id, const std::string& name, const cv:
               h = static_cast<float>(bgr.rows);
   view.outline_px = {{m, 0}, {w, 0}, {w, h}, {m, h}};
   view.centre_px = {0.5f * (m + w), 0.5f * h};  // θ = 0 at mid-height: the object's +x
+  view.median_bgr = medianBgr(bgr, outlineMask(view));
   ObjectEntry& entry = entryFor(id, name);
+  if (!entry.views.empty() && entry.views.front().plain())
+    throw std::invalid_argument("'" + name +
+                                "' has plain views: it cannot also have textured ones");
   entry.views.push_back(std::move(view));
   buildIndex(entry);
+  updateSolid(entry);
 }
 
 void ObjectDatabase::addFromView(int id, const std::string& name, const RgbdFrame& frame,
@@ -321,7 +464,12 @@ void ObjectDatabase::save(const std::filesystem::path& dir) const {
     cv::FileStorage fs(tmp.string(), cv::FileStorage::WRITE);
     if (!fs.isOpened())
       throw std::runtime_error("cannot write " + (dir / kDatabaseFile).string());
-    fs << "format" << kFormat << "objects"
+    fs << "format" << kFormat;
+    if (surface_bgr_)
+      fs << "reference_surface"
+         << "{"
+         << "image" << surface_image_file_ << "median_bgr" << cv::Vec3d(*surface_bgr_) << "}";
+    fs << "objects"
        << "[";
     for (const ObjectEntry& e : entries_) {
       fs << "{"
@@ -335,7 +483,7 @@ void ObjectDatabase::save(const std::filesystem::path& dir) const {
            << "height_px" << v.image_size.height << "width_m" << v.width_m << "height_m"
            << v.height_m << "radius_m" << v.radius_m << "centre_px" << v.centre_px << "outline_px"
            << pointsToMat(v.outline_px) << "keypoints_px" << pointsToMat(v.keypoints_px)
-           << "descriptors" << desc8;
+           << "descriptors" << desc8 << "median_bgr" << cv::Vec3d(v.median_bgr);
         if (v.hasObjectPoints())
           fs << "points_object_m"
              << cv::Mat(static_cast<int>(v.points_object_m.size()), 3, CV_32F,
@@ -359,8 +507,13 @@ void ObjectDatabase::save(const std::filesystem::path& dir) const {
         fs << "{"
            << "id" << e.id << "name" << e.name << "face" << v.face << "image" << v.image_file
            << "width_m" << v.width_m << "height_m" << v.height_m << "features"
-           << static_cast<int>(v.keypoints_px.size()) << "}";
+           << static_cast<int>(v.keypoints_px.size()) << "median_bgr" << cv::Vec3d(v.median_bgr)
+           << "}";
     fs << "]";
+    if (surface_bgr_)
+      fs << "reference_surface"
+         << "{"
+         << "image" << surface_image_file_ << "median_bgr" << cv::Vec3d(*surface_bgr_) << "}";
     fs.release();
   });
 }
@@ -380,6 +533,14 @@ ObjectDatabase ObjectDatabase::load(const std::filesystem::path& dir) {
     const cv::FileNode objects = fs["objects"];
     if (!objects.isSeq() || objects.size() == 0)
       throw std::runtime_error("'objects' is missing or empty");
+    if (const cv::FileNode surface = fs["reference_surface"]; !surface.empty()) {
+      cv::Vec3d bgr;
+      surface["median_bgr"] >> bgr;
+      if (!(bgr[0] + bgr[1] + bgr[2] > 0.0))
+        throw std::runtime_error("reference_surface needs a median_bgr");
+      db.surface_bgr_ = cv::Vec3f(bgr);
+      db.surface_image_file_ = static_cast<std::string>(surface["image"]);
+    }
     int n = 0;
     for (const cv::FileNode& o : objects) {
       const std::string at = "objects[" + std::to_string(n++) + "]";
@@ -407,13 +568,25 @@ ObjectDatabase ObjectDatabase::load(const std::filesystem::path& dir) {
         v.keypoints_px = matToPoints(keypoints, at + ".keypoints_px");
         if (v.image_size.width <= 0 || v.image_size.height <= 0)
           throw std::runtime_error(at + " has no image size");
-        if (desc8.cols != 128 || desc8.rows != static_cast<int>(v.keypoints_px.size()) ||
-            desc8.rows < kMinFeatures)
+        // A plain view (an untextured object's) has no features; a textured one enough.
+        const bool plain = v.keypoints_px.empty() && desc8.empty();
+        if (!plain && (desc8.cols != 128 || desc8.rows != static_cast<int>(v.keypoints_px.size()) ||
+                       desc8.rows < kMinFeatures))
           throw std::runtime_error(at + ": descriptors must be N×128 with N = keypoints ≥ " +
                                    std::to_string(kMinFeatures));
+        if (plain && !v.hasMetricSize())
+          throw std::runtime_error(at + ": a view without features needs its metric size");
+        if (!entry.views.empty() && entry.views.front().plain() != plain)
+          throw std::runtime_error(at + ": an object's views are all textured or all plain");
+        if (!vn["median_bgr"].empty()) {
+          cv::Vec3d bgr;
+          vn["median_bgr"] >> bgr;
+          v.median_bgr = cv::Vec3f(bgr);
+        }
         if (v.outline_px.size() < 3)
           throw std::runtime_error(at + ".outline_px needs 3 points or more");
-        desc8.convertTo(v.descriptors, CV_32F);
+        if (!plain)
+          desc8.convertTo(v.descriptors, CV_32F);
         if (!vn["points_object_m"].empty()) {
           cv::Mat points;
           vn["points_object_m"] >> points;
@@ -426,6 +599,7 @@ ObjectDatabase ObjectDatabase::load(const std::filesystem::path& dir) {
         entry.views.push_back(std::move(v));
       }
       buildIndex(entry);
+      updateSolid(entry);
     }
   } catch (const cv::Exception& e) {
     throw std::runtime_error(where + ": corrupt object database (" + e.msg + ")");

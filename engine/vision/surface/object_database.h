@@ -7,11 +7,13 @@
 // needs) and index.yml (id, name, image file, size: for people). Saving writes temporary files
 // and renames them, so a crash never leaves a half-written database.
 
+#include <Eigen/Core>
 #include <array>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/flann.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -41,17 +43,40 @@ struct ObjectView {
   /// homography cannot map (a cylinder's label): the detector then solves PnP. Empty: planar.
   std::vector<cv::Point3f> points_object_m;
   cv::Mat image;  ///< Kept for views taught at run time, so save() can write them.
+  /// Median colour (B, G, R on 0–255) of the image inside its outline: the object's look under
+  /// the light its images were made in, which ObjectDatabase::referenceSurfaceBgr() gives for
+  /// the workcell's surface. Zero when unknown (a database written before it was kept).
+  cv::Vec3f median_bgr{0.0f, 0.0f, 0.0f};
 
   bool hasMetricSize() const { return width_m > 0.0 && height_m > 0.0; }
+  /// A view without features: an untextured face, known by its size and colour only.
+  bool plain() const { return keypoints_px.empty(); }
+  bool hasColour() const { return median_bgr[0] + median_bgr[1] + median_bgr[2] > 0.0f; }
   bool hasObjectPoints() const { return !points_object_m.empty(); }
   /// Corners of the image rectangle (TL, TR, BR, BL): what the detector maps into the frame.
   std::array<cv::Point2f, 4> imageCorners() const;
+};
+
+/// An object's solid as its views' metric sizes give it: what the solid detector
+/// (solid_object_detector.h) looks for on the table, texture or not. Objects stand upright.
+struct ObjectSolid {
+  bool cylinder = false;  ///< An upright cylinder (a view has radius_m), else a box.
+  /// A box: its x, y, z extents (boxSizeOf); a cylinder: diameter, diameter, height.
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+  /// Median colour (B, G, R, 0–255) of its top view, else of all its views: zero when unknown.
+  cv::Vec3f median_bgr{0.0f, 0.0f, 0.0f};
+  bool hasColour() const { return median_bgr[0] + median_bgr[1] + median_bgr[2] > 0.0f; }
 };
 
 struct ObjectEntry {
   int id = -1;
   std::string name;
   std::vector<ObjectView> views;
+  /// From the views (a box's three face pairs, a cylinder's label or side): empty when they do
+  /// not give the whole solid.
+  std::optional<ObjectSolid> solid;
+  /// It has SIFT features: the homography/upright-pose search applies (else only the solid).
+  bool textured() const { return !all_descriptors.empty(); }
 
   // The matcher of 000 §3A, built once: all views' descriptors in one FLANN kd-tree, so a frame's
   // descriptors are matched in one search. Shared: an index is immutable once built.
@@ -95,6 +120,22 @@ class ObjectDatabase {
   void addImage(int id, const std::string& name, const std::string& face, const cv::Mat& bgr,
                 double width_m, double height_m, const cv::Mat& mask = {},
                 const std::string& image_file = {}, double radius_m = 0.0);
+  /// Adds an untextured object's view: no features (the object has no print to match), its
+  /// metric size and its median colour, from which the entry's solid follows. Faces as for
+  /// addImage ("top", "end", "side" of a box); a cylinder (radius_m > 0) has a "top" — its cap,
+  /// the disc inscribed in the image, which is its outline — and a "side" (width 2r × height).
+  /// Throws std::invalid_argument on an empty image or a size ≤ 0. An object's views are either
+  /// all textured or all plain.
+  void addPlainImage(int id, const std::string& name, const std::string& face, const cv::Mat& bgr,
+                     double width_m, double height_m, const std::string& image_file = {},
+                     double radius_m = 0.0);
+  /// The workcell's surface (the table top) photographed under the light of the objects'
+  /// images: its median colour is the white reference the solid detector balances a frame's
+  /// colours with (the frame's table against it). Throws std::invalid_argument on an empty
+  /// image.
+  void setReferenceSurface(const cv::Mat& bgr, const std::string& image_file = {});
+  /// B, G, R on 0–255; nullopt when the database has no reference surface.
+  const std::optional<cv::Vec3f>& referenceSurfaceBgr() const { return surface_bgr_; }
   /// Adds an upright cylinder's label (face "label"): `bgr` is its side unwrapped as the
   /// renderer maps it (sim/render/unit_meshes.cpp): columns [margin_px, cols − margin_px) span
   /// longitude θ = −π … π about the object's z (s = 0.5 + θ/2π: the centre column faces the
@@ -123,6 +164,8 @@ class ObjectDatabase {
  private:
   ObjectEntry& entryFor(int id, const std::string& name);
   static void buildIndex(ObjectEntry& entry);
+  /// The entry's solid and colour from its views (called whenever a view is added).
+  static void updateSolid(ObjectEntry& entry);
   /// SIFT of `gray` inside `mask` at each of `scales` for each of `tilts`, keypoints in
   /// full-size pixels (a tilted copy's keypoints mapped back: the matcher then takes the copies
   /// of a spot for one spot, not rivals).
@@ -131,6 +174,11 @@ class ObjectDatabase {
                               std::span<const Tilt> tilts = kNoTilt);
 
   std::vector<ObjectEntry> entries_;
+  std::optional<cv::Vec3f> surface_bgr_;
+  std::string surface_image_file_;
 };
+
+/// Median B, G, R (0–255) of `bgr` where `mask` is set (empty: everywhere); zero when none.
+cv::Vec3f medianBgr(const cv::Mat& bgr, const cv::Mat& mask = {});
 
 }  // namespace handover::vision

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
 #include "engine/vision/vision_packet.h"
@@ -41,6 +42,18 @@ struct SurfaceDetection : DetectionBase {
   /// first or fallback SIFT search.
   bool tracking = false;
   int inliers = 0;  ///< RANSAC inliers of the homography (matches or tracked points) or PnP.
+
+  /// What the solid detector (solid_object_detector.h) measured of the object, camera frame:
+  /// set only by it (face "solid").
+  struct Solid {
+    Eigen::Vector3d p_camera_top_centre = Eigen::Vector3d::Zero();
+    Eigen::Vector3d up_camera = Eigen::Vector3d::Zero();         ///< The table's normal, up.
+    Eigen::Vector3d long_axis_camera = Eigen::Vector3d::Zero();  ///< Footprint's long side, unit.
+    double long_side_m = 0.0, short_side_m = 0.0;                ///< The footprint measured.
+    double height_m = 0.0;                                       ///< Top above the table.
+    bool cylinder = false;                                       ///< As the database has it.
+  };
+  std::optional<Solid> solid;
 };
 
 }  // namespace handover::vision

@@ -70,6 +70,12 @@ void SurfaceObjectDetector::setTarget(std::string_view id_or_name) {
                                 "' is not in the object database");
   target_ = entry;
   box_size_ = boxSizeOf(*entry);
+  solid_target_ = solidTargetOf(*entry, *database_);
+  // A print's median colour is not what a view of it shows (a box's faces wear different
+  // prints; measured up to 0.2 off on the spice jar's label): a printed object's solid is
+  // recognised by its size alone.
+  if (solid_target_ && entry->textured())
+    solid_target_->chroma = cv::Vec3f(0, 0, 0);
   locked_ = false;
   match_db_.resize(entry->views.size());
   match_frame_.resize(entry->views.size());
@@ -121,6 +127,21 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
   }
   has_depth_ = with_depth && sanitizeDepth(frame.depth_m, depth_) > 0;
   R_world_camera_ = frame.T_world_camera.linear();
+  result_.solid.reset();
+  if (!target_->textured()) {
+    // No print to match: the object's solid, from depth (every frame: nothing to track).
+    locked_ = false;
+    if (!solid_target_) {
+      fail(VisionStatus::Lost, "object '" + target_->name + "' has neither features nor a solid");
+    } else if (!has_depth_) {
+      fail(VisionStatus::Lost, "an untextured object is found by depth, and this frame has none");
+    } else {
+      detectSolid(frame, depth_, *solid_target_, params_.solid, solid_ws_, result_);
+      if (result_.packet.status != VisionStatus::ObjectOnSurface)
+        locked_ = false;
+    }
+    return result_;
+  }
   toDetectionGray(frame.bgr, gray_);
 
   bool ok = false;
@@ -161,9 +182,41 @@ const SurfaceDetection& SurfaceObjectDetector::detect(const RgbdFrame& frame) {
     rois_.assign(1, cv::Rect(0, 0, gray_.cols, gray_.rows));
     ok = search(frame, rois_);
   }
+  if (!ok && has_depth_ && solid_target_ && params_.solid_fallback) {
+    // No print matched (the dark preset leaves a print a few grey levels deep): the object's
+    // solid, by its size (setTarget).
+    const std::string sift_why = why_;
+    detectSolid(frame, depth_, *solid_target_, params_.solid, solid_ws_, result_);
+    if (result_.packet.status == VisionStatus::ObjectOnSurface) {
+      locked_ = false;
+      return result_;
+    }
+    why_ = sift_why + "; by its solid: " + result_.reason;
+  }
   if (!ok) {
     fail(VisionStatus::Lost, why_);
     return result_;
+  }
+  if (has_depth_ && solid_target_ && params_.solid_fallback) {
+    // A print matched where the object's solid is not — another object's print, or a pose
+    // below the table (measured on the book in the dark: a "side" 0.45 m off, under the top) —
+    // while the solid stands elsewhere: the solid is the object.
+    detectSolid(frame, depth_, *solid_target_, params_.solid, solid_ws_, solid_check_);
+    const SolidTarget& t = *solid_target_;
+    const double reach_m =
+        0.5 * std::sqrt(t.long_side_m * t.long_side_m + t.short_side_m * t.short_side_m +
+                        t.height_m * t.height_m) +
+        params_.solid_agree_m;
+    if (solid_check_.packet.status == VisionStatus::ObjectOnSurface &&
+        (solid_check_.p_camera_centre - result_.p_camera_centre).norm() > reach_m) {
+      solid_check_.stamp_s = result_.stamp_s;
+      solid_check_.packet.time_dif_s = result_.packet.time_dif_s;
+      solid_check_.object_id = result_.object_id;
+      solid_check_.object_name = result_.object_name;
+      std::swap(result_, solid_check_);
+      locked_ = false;
+      return result_;
+    }
   }
   if (lockedOnLabel()) {
     locked_ = true;

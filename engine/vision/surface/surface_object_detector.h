@@ -9,6 +9,10 @@
 // A cylinder's label (a database view with 3D points) is posed by PnP instead of a homography
 // (cylinder_pose.h); it is not tracked by KLT (a homography does not hold on a curved label):
 // after a lock each frame re-runs the PnP search in a region around the last silhouette.
+// An object without a print (its database views have no features) is found by its solid
+// instead — size, shape and colour from depth against the table (solid_object_detector.h) —
+// on every frame with depth. A printed one is looked for by its solid (size alone) where SIFT
+// finds nothing, and a SIFT hit away from where its solid stands is taken for a false lock.
 
 #include <Eigen/Core>
 #include <memory>
@@ -25,6 +29,7 @@
 #include "engine/vision/surface/cylinder_pose.h"
 #include "engine/vision/surface/edge_refine.h"
 #include "engine/vision/surface/object_database.h"
+#include "engine/vision/surface/solid_object_detector.h"
 #include "engine/vision/surface/surface_detection.h"
 #include "engine/vision/surface/surface_params.h"
 #include "engine/vision/surface/upright_pose.h"
@@ -47,6 +52,8 @@ class SurfaceObjectDetector {
   void reset();
 
   const SurfaceDetection& last() const { return result_; }
+  /// The solid detector's regions on the last frame (an untextured target; diagnostics).
+  const std::vector<SolidRegion>& solidRegions() const { return solid_ws_.regions; }
   const SurfaceParams& params() const { return params_; }
 
  private:
@@ -79,6 +86,9 @@ class SurfaceObjectDetector {
   std::shared_ptr<const ObjectDatabase> database_;
   SurfaceParams params_;
   const ObjectEntry* target_ = nullptr;
+  std::optional<SolidTarget> solid_target_;  ///< The target's solid.
+  SolidWorkspace solid_ws_;
+  SurfaceDetection solid_check_;             ///< The solid's result beside a SIFT hit.
   std::optional<Eigen::Vector3d> box_size_;  ///< The target's, when it has its three faces.
   cv::Ptr<cv::SIFT> sift_;
   cv::Ptr<cv::CLAHE> clahe_;

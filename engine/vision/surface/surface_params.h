@@ -5,6 +5,7 @@
 #include "engine/vision/surface/candidate_regions.h"
 #include "engine/vision/surface/cylinder_pose.h"
 #include "engine/vision/surface/sift_features.h"
+#include "engine/vision/surface/solid_object_detector.h"
 #include "engine/vision/surface/upright_pose.h"
 
 namespace handover::vision {
@@ -66,6 +67,15 @@ struct SurfaceParams {
 
   /// Mask: pixels nearer than the face's plane by more than this are occluders (a hand).
   double occluder_margin_m = 0.015;
+
+  /// Objects without a print (no SIFT features in the database): found by their solid, from
+  /// depth and colour against the table (solid_object_detector.h).
+  SolidParams solid;
+  /// A printed object that SIFT does not find on a frame with depth is looked for by its solid
+  /// (its size alone) too; a SIFT hit farther from the solid found than half the object's
+  /// diagonal and this is a false lock, and the solid is taken.
+  bool solid_fallback = true;
+  double solid_agree_m = 0.02;
 };
 
 }  // namespace handover::vision

@@ -20,6 +20,8 @@ VisionScene::VisionScene(const VisionSceneOptions& options)
     scenario_.human.glove = *options.glove;
   if (!options.lighting.empty())
     scenario_.lighting = options.lighting;
+  if (options.light_level)
+    scenario_.light_level = *options.light_level;
   sim::SimWorldOptions world_options;
   world_options.seed = options.seed;
   world_ = std::make_unique<sim::SimWorld>(scenario_, world_options);

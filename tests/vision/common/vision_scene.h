@@ -21,7 +21,8 @@ struct VisionSceneOptions {
   std::string object;  ///< Overrides the scenario's object (catalogue id or name) if set.
   std::optional<Eigen::Vector3f> skin_rgb;
   std::optional<bool> glove;
-  std::string lighting;  ///< Overrides: normal, dark, warm, cold.
+  std::string lighting;               ///< Overrides: normal, dark, warm, cold.
+  std::optional<double> light_level;  ///< Overrides the preset's brightness factor.
   std::optional<std::uint64_t> seed;
   double settle_s = 3.0;  ///< Simulated time before the first view: the hand is out and still.
 };

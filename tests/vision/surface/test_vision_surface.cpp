@@ -116,7 +116,14 @@ void TestVisionSurface::shippedDatabaseHasTheTexturedObjects() {
     }
   }
   QVERIFY(db->find("JUICE-BOX") != nullptr);  // names are case-insensitive
-  QVERIFY(db->find("red-cube") == nullptr);   // textureless: not in the database
+  // Textureless: in the database by its solid only (plain views: size and colour, no features;
+  // solid_object_detector.h). It was left out, so the robot could not be asked for it.
+  const ObjectEntry* cube = db->find("red-cube");
+  QVERIFY(cube != nullptr);
+  QVERIFY(!cube->textured());
+  QVERIFY(cube->solid && !cube->solid->cylinder && cube->solid->hasColour());
+  for (const ObjectView& v : cube->views)
+    QVERIFY(v.plain() && v.hasMetricSize());
   QVERIFY(db->find("99") == nullptr);
   QVERIFY(fs::is_regular_file(defaultObjectDbDir() / ObjectDatabase::kIndexFile));
 }
@@ -369,7 +376,11 @@ void TestVisionSurface::texturedObjectsAsTheRobotSeesThem() {
       options.lighting = lights[li];
       options.settle_s = 0.5;
       test::VisionScene scene(options);
-      SurfaceObjectDetector detector(db);
+      // SIFT's own accuracy: without the solid fallback (its point is the top's centre, not a
+      // face's; test_surface_solids measures the two together from the table view).
+      SurfaceParams sift_only;
+      sift_only.solid_fallback = false;
+      SurfaceObjectDetector detector(db, sift_only);
       detector.setTarget(std::to_string(id));
       const sim::SimObject& object = scene.world().taskObject();
       const Eigen::Vector3d centre = object.T_world_object().translation();

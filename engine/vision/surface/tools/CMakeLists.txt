@@ -12,7 +12,7 @@ if(EXISTS ${object_db_dir}/images/images.yml)
     OUTPUT ${object_db_dir}/object_db.yml.gz ${object_db_dir}/index.yml
     COMMAND handover-object-db --images ${object_db_dir}/images --out ${object_db_dir}
     DEPENDS handover-object-db ${object_db_dir}/images/images.yml ${object_db_images}
-    COMMENT "Object database (SIFT) from resources/object_db/images"
+    COMMENT "Object database (SIFT features, solids) from resources/object_db/images"
     VERBATIM)
   add_custom_target(object_db ALL DEPENDS ${object_db_dir}/object_db.yml.gz)
 endif()

@@ -4,8 +4,11 @@
 //
 // DIR/images.yml lists the images (id, name, face, file, width_m, height_m, optional radius_m
 // for a cylinder's label; face "label" with margin_px: a cylinder's whole side unwrapped, see
-// ObjectDatabase::addCylinderLabel), as the simulator's
-// handover-object-images writes them or as anyone may for photographs. Engine-only: no sim.
+// ObjectDatabase::addCylinderLabel; "plain": 1 for an untextured object's view, kept for its
+// size and colour only, see ObjectDatabase::addPlainImage), and optionally
+// "reference_surface" {file}: the workcell's table top under the same light (the colours' white
+// reference), as the simulator's handover-object-images writes them or as anyone may for
+// photographs. Engine-only: no sim.
 
 #include <filesystem>
 #include <iostream>
@@ -52,7 +55,13 @@ int main(int argc, char** argv) {
       if (bgr.empty())
         throw std::runtime_error((images / file).string() + ": cannot read image");
       const double radius_m = e["radius_m"].empty() ? 0.0 : static_cast<double>(e["radius_m"]);
-      if (static_cast<std::string>(e["face"]) == "label") {
+      const bool plain = !e["plain"].empty() && static_cast<int>(e["plain"]) != 0;
+      if (plain) {
+        db.addPlainImage(static_cast<int>(e["id"]), static_cast<std::string>(e["name"]),
+                         static_cast<std::string>(e["face"]), bgr,
+                         static_cast<double>(e["width_m"]), static_cast<double>(e["height_m"]),
+                         (rel / file).string(), radius_m);
+      } else if (static_cast<std::string>(e["face"]) == "label") {
         if (radius_m <= 0.0 || e["margin_px"].empty())
           throw std::runtime_error((images / file).string() +
                                    ": a label needs radius_m > 0 and margin_px");
@@ -64,9 +73,25 @@ int main(int argc, char** argv) {
                     static_cast<std::string>(e["face"]), bgr, static_cast<double>(e["width_m"]),
                     static_cast<double>(e["height_m"]), {}, (rel / file).string(), radius_m);
       }
-      std::cout << file << ": " << db.entries().back().views.back().keypoints_px.size()
-                << " SIFT features\n";
+      const auto& entry = *db.find(std::to_string(static_cast<int>(e["id"])));
+      const cv::Vec3f& c = entry.views.back().median_bgr;
+      std::cout << file << ": " << entry.views.back().keypoints_px.size()
+                << " SIFT features, median BGR " << c[0] << " " << c[1] << " " << c[2] << "\n";
     }
+    if (const cv::FileNode surface = in["reference_surface"]; !surface.empty()) {
+      const std::string file = static_cast<std::string>(surface["file"]);
+      const cv::Mat bgr = cv::imread((images / file).string(), cv::IMREAD_COLOR);
+      if (bgr.empty())
+        throw std::runtime_error((images / file).string() + ": cannot read image");
+      db.setReferenceSurface(bgr, (rel / file).string());
+      const cv::Vec3f& c = *db.referenceSurfaceBgr();
+      std::cout << file << ": reference surface, median BGR " << c[0] << " " << c[1] << " " << c[2]
+                << "\n";
+    }
+    for (const auto& entry : db.entries())
+      if (!entry.solid)
+        std::cout << "warning: " << entry.name
+                  << " has no solid (a box needs its end and side, a cylinder its label or side)\n";
     db.save(out);
     std::cout << "wrote " << (out / ObjectDatabase::kDatabaseFile).string() << " ("
               << db.entries().size() << " objects)\n";
