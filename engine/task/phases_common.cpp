@@ -302,6 +302,14 @@ void ApproachPhase::startBackOff(PhaseContext& ctx, const PhaseInputs& in, doubl
 
 // --- ClosePhase -----------------------------------------------------------------------------
 
+PhaseResult ClosePhase::openRaisedAndRetry(PhaseContext& ctx, PhaseCommand& out,
+                                           const char* failure, const char* why) const {
+  out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+  ctx.board.grasp_raise_m = std::min(ctx.settings.max_grasp_raise_m,
+                                     ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
+  return retry_phase_ ? PhaseResult::retry(*retry_phase_, why) : PhaseResult::failed(failure, why);
+}
+
 PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
   out.perception.goal = goal_;  // keep the track: SF_hand judges the fingers from it
   out.perception.object_id = ctx.task.object.id;
@@ -324,13 +332,9 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   if (blocked_s_ > s.blocked_s) {
     // Stopped wider than the object: off the hand, and again with the grasp raised as after a
     // blocked approach (the pads onto the object's free top band).
-    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
-    ctx.board.grasp_raise_m =
-        std::min(ctx.settings.max_grasp_raise_m,
-                 ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
-    const char* why = "the fingers stopped wider than the object: not squeezing what holds it";
-    return retry_phase_ ? PhaseResult::retry(*retry_phase_, why)
-                        : PhaseResult::failed(human_holds_ ? "safety_hand" : "not_graspable", why);
+    return openRaisedAndRetry(
+        ctx, out, human_holds_ ? "safety_hand" : "not_graspable",
+        "the fingers stopped wider than the object: not squeezing what holds it");
   }
   // Pressing, stopped narrower than any side of the (rigid) object and not shut: they squeeze
   // something soft, the giver's palm under the object (pop-2026-411: a 5 cm cube, the pads at
@@ -341,13 +345,9 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   if (human_holds_ && narrowest_m > 0.0 && squeezing &&
       in.state->gripper_width_m > s.closed_width_m &&
       in.state->gripper_width_m < narrowest_m - s.narrower_than_object_m) {
-    out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
-    ctx.board.grasp_raise_m =
-        std::min(ctx.settings.max_grasp_raise_m,
-                 ctx.board.grasp_raise_m + ctx.settings.blocked_grasp_raise_m);
-    const char* why = "the fingers stopped narrower than the object: squeezing the hand under it";
-    return retry_phase_ ? PhaseResult::retry(*retry_phase_, why)
-                        : PhaseResult::failed("safety_hand", why);
+    return openRaisedAndRetry(
+        ctx, out, "safety_hand",
+        "the fingers stopped narrower than the object: squeezing the hand under it");
   }
   if (in.in_phase_s < s.settle_s)
     return PhaseResult::running();

@@ -168,6 +168,11 @@ class ClosePhase : public Phase {
   perception::Goal goal_;
   std::optional<PhaseRef> retry_phase_;
   double blocked_s_ = 0.0;  ///< How long the pads have been stopped wider than the object.
+
+  /// The pads are on what holds the object, not on it: open, raise the grasp as after a blocked
+  /// approach (onto the object's free top band) and go back (none left: `failure`).
+  PhaseResult openRaisedAndRetry(PhaseContext& ctx, PhaseCommand& out, const char* failure,
+                                 const char* why) const;
 };
 
 /// Moves the tcp to a pose computed on entry.

@@ -183,6 +183,16 @@ void ObjectDatabase::buildIndex(ObjectEntry& entry) {
   rng = saved;
 }
 
+void ObjectDatabase::addTexturedView(int id, const std::string& name, ObjectView&& view) {
+  ObjectEntry& entry = entryFor(id, name);
+  if (!entry.views.empty() && entry.views.front().plain())
+    throw std::invalid_argument("'" + name +
+                                "' has plain views: it cannot also have textured ones");
+  entry.views.push_back(std::move(view));
+  buildIndex(entry);
+  updateSolid(entry);
+}
+
 void ObjectDatabase::addImage(int id, const std::string& name, const std::string& face,
                               const cv::Mat& bgr, double width_m, double height_m,
                               const cv::Mat& mask, const std::string& image_file, double radius_m) {
@@ -222,13 +232,7 @@ void ObjectDatabase::addImage(int id, const std::string& name, const std::string
     view.centre_px = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
   }
   view.median_bgr = medianBgr(bgr, outlineMask(view));
-  ObjectEntry& entry = entryFor(id, name);
-  if (!entry.views.empty() && entry.views.front().plain())
-    throw std::invalid_argument("'" + name +
-                                "' has plain views: it cannot also have textured ones");
-  entry.views.push_back(std::move(view));
-  buildIndex(entry);
-  updateSolid(entry);
+  addTexturedView(id, name, std::move(view));
 }
 
 void ObjectDatabase::addPlainImage(int id, const std::string& name, const std::string& face,
@@ -394,13 +398,7 @@ void ObjectDatabase::addCylinderLabel(int id, const std::string& name, const cv:
   view.outline_px = {{m, 0}, {w, 0}, {w, h}, {m, h}};
   view.centre_px = {0.5f * (m + w), 0.5f * h};  // θ = 0 at mid-height: the object's +x
   view.median_bgr = medianBgr(bgr, outlineMask(view));
-  ObjectEntry& entry = entryFor(id, name);
-  if (!entry.views.empty() && entry.views.front().plain())
-    throw std::invalid_argument("'" + name +
-                                "' has plain views: it cannot also have textured ones");
-  entry.views.push_back(std::move(view));
-  buildIndex(entry);
-  updateSolid(entry);
+  addTexturedView(id, name, std::move(view));
 }
 
 void ObjectDatabase::addFromView(int id, const std::string& name, const RgbdFrame& frame,

@@ -163,6 +163,8 @@ class ObjectDatabase {
 
  private:
   ObjectEntry& entryFor(int id, const std::string& name);
+  /// Adds a view with SIFT features (an entry holds either textured or plain views, not both).
+  void addTexturedView(int id, const std::string& name, ObjectView&& view);
   static void buildIndex(ObjectEntry& entry);
   /// The entry's solid and colour from its views (called whenever a view is added).
   static void updateSolid(ObjectEntry& entry);
