@@ -12,6 +12,7 @@
 #include "engine/robot/robot_link.h"
 #include "engine/task/engine.h"
 #include "engine/task/workcell.h"
+#include "sees_nothing.h"
 #include "sim/physics/arm_params.h"
 
 namespace handover::test {
@@ -39,22 +40,6 @@ class ScriptedLink final : public RobotLink {
   double last_frame_s_ = -1.0;
   MotionCommand last_motion;
   int stops = 0;
-};
-
-/// Perception that never finds anything (the frames' content is never looked at).
-class SeesNothing final : public perception::Perception {
- public:
-  const perception::Percept& perceive(const perception::Request&,
-                                      const CameraFrame& frame) override {
-    out_ = {};
-    out_.stamp_s = frame.stamp_s;
-    out_.T_world_camera = frame.T_world_camera;
-    return out_;
-  }
-  void reset() override {}
-
- private:
-  perception::Percept out_;
 };
 
 /// The engine on a scripted robot that stands at home, open, the gripper's weight on the

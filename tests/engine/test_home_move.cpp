@@ -22,6 +22,8 @@
 #include "engine/task/phases.h"
 #include "engine/task/target_estimator.h"
 #include "engine/task/workcell.h"
+#include "kinematic_link.h"
+#include "sees_nothing.h"
 
 using namespace handover;
 
@@ -29,38 +31,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// An arm that moves exactly as commanded: q integrates the joint speeds it is sent.
-class KinematicLink final : public RobotLink {
- public:
-  bool readState(RobotState& s) override {
-    s = state;
-    return true;
-  }
-  bool readFrame(CameraFrame&) override { return false; }
-  std::optional<Skeleton> readSkeleton() override { return std::nullopt; }
-  void sendMotion(const MotionCommand& command) override { last = command; }
-  void sendGripper(const GripperCommand&) override {}
-  void protectiveStop() override {
-    ++stops;
-    last = MotionCommand::hold();
-  }
-  std::string describe() const override { return "kinematic"; }
-
-  RobotState state;
-  MotionCommand last;
-  int stops = 0;
-};
-
-class SeesNothing final : public perception::Perception {
- public:
-  const perception::Percept& perceive(const perception::Request&, const CameraFrame&) override {
-    return out_;
-  }
-  void reset() override {}
-
- private:
-  perception::Percept out_;
-};
+using test::KinematicLink;
+using test::SeesNothing;
 
 struct HomeRun {
   bool arrived = false;
