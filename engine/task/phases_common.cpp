@@ -49,8 +49,8 @@ void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   T_world_view_ = view_(ctx, in);
   // Looking again for a target seen before: not finding it means vision lost it (004 §VI-A).
   timeout_failure_ = ctx.board.seen_goal == goal_ ? "vision_lost" : "not_found";
-  sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
-  last_stamp_s_ = -1.0;
+  sightings_ = graspable_votes_ = not_graspable_votes_ = seen_in_row_ = 0;
+  last_stamp_s_ = last_seen_stamp_s_ = -1.0;
 }
 
 PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
@@ -88,8 +88,16 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   const bool at_view = positionError(in.arm->T_world_tcp, T_world_view_) < find.at_view_m ||
                        (in.in_phase_s > find.at_view_after_s &&
                         tcpSpeed(in) < find.at_view_still_m_s);  // as close as it gets
-  if (target.seen)
-    ctx.board.seen_goal = goal_;  // from now on, losing it is vision_lost
+  // Seen in as many frames in a row as a sighting needs (one false match is not the target),
+  // from anywhere: from now on, not finding it is vision_lost, in this phase too — the person
+  // who hides the hand the robot has just seen has not gone unseen (004 §VI-A).
+  if (target.seen && target.stamp_s > last_seen_stamp_s_) {
+    last_seen_stamp_s_ = target.stamp_s;
+    if (++seen_in_row_ >= find.sightings) {
+      ctx.board.seen_goal = goal_;
+      timeout_failure_ = "vision_lost";
+    }
+  }
   if (target.seen && target.stamp_s > last_stamp_s_ && at_view) {
     last_stamp_s_ = target.stamp_s;
     ++sightings_;
@@ -98,7 +106,7 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   }
   // Sightings in a row: one frame's false match (docs/vision.md) is not a target.
   if (!target.tracked)
-    sightings_ = graspable_votes_ = not_graspable_votes_ = 0;
+    sightings_ = graspable_votes_ = not_graspable_votes_ = seen_in_row_ = 0;
   if (sightings_ >= find.sightings) {
     ctx.board.seen_goal = goal_;
     // 000 Eq. 4 by majority over the sightings (a partly hidden object measures wrongly).
@@ -183,6 +191,7 @@ void ApproachPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   last_bearing_s_ = in.target->stamp_s;
   trigger_ = control::CloseTrigger(ctx.settings.close);
   p_world_skeleton_start_ = in.target->p_world_skeleton_hand;
+  lost_s_ = 0.0;
   backing_off_ = false;
   ctx.board.grasp_pitch_rad = 0.0;
   ctx.board.grasp_lift_m = 0.0;
@@ -210,6 +219,17 @@ PhaseResult ApproachPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, P
     if (hand && (*hand - *p_world_skeleton_start_).norm() > ctx.settings.approach_hand_moved_m)
       return PhaseResult::retry(track_phase_, "the hand moved during the approach");
   }
+  // The body tracker saw the hand as the approach began and has lost it since (behind the
+  // back, or the person gone), and the camera does not see it either: nobody knows where the
+  // hand is, so nothing moves toward it (TrackPhase's rule). Hold still; beyond lost_hold_s
+  // track again, and a hand that stays away ends vision_lost there (004 §VI-A).
+  if (p_world_skeleton_start_ && !target.p_world_skeleton_hand && !target.seen) {
+    lost_s_ += in.dt_s;
+    if (lost_s_ > ctx.settings.lost_hold_s)
+      return PhaseResult::retry(track_phase_, "the hand was lost during the approach");
+    return PhaseResult::running();
+  }
+  lost_s_ = 0.0;
   const Eigen::Isometry3d goal =
       makePose(pitchedDown(ctx.board.T_world_home.linear(), ctx.board.grasp_pitch_rad),
                ctx.board.p_world_grasp + offset_(ctx, in));

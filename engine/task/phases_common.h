@@ -61,6 +61,9 @@ class FindTargetPhase : public Phase {
   const char* timeout_failure_ = "not_found";
   Eigen::Isometry3d T_world_view_ = Eigen::Isometry3d::Identity();
   int sightings_ = 0;
+  /// Fresh frames in a row that saw the target, from any pose (sightings_ counts at the view).
+  int seen_in_row_ = 0;
+  double last_seen_stamp_s_ = -1.0;
   int graspable_votes_ = 0;
   int not_graspable_votes_ = 0;
   double last_stamp_s_ = -1.0;
@@ -135,6 +138,8 @@ class ApproachPhase : public Phase {
   GraspToolFn grasp_tool_;
   control::CloseTrigger trigger_;
   std::optional<Eigen::Vector3d> p_world_skeleton_start_;
+  /// How long neither the camera nor the body tracker has seen the hand.
+  double lost_s_ = 0.0;
   /// Onto a palm tracked from below the over-palm height (to-human tracks it from beside, level
   /// with it): up first, at the tracking distance, so the held object never passes under the
   /// fingers.

@@ -1,5 +1,6 @@
 target_sources(handover_sim PRIVATE
   contact_recorder.cpp contact_recorder.h
+  hand_watch.h
   ground_truth.cpp ground_truth.h
   human_body.cpp human_body.h human_drawing.cpp
   rigid_body.cpp rigid_body.h

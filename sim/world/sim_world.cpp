@@ -129,15 +129,8 @@ void SimWorld::placeObjects(int table_objects) {
 void SimWorld::step() {
   const double dt = dt_s();
   HumanSenses senses = human_->senses(object_ptrs_, finger_colliders_);
-  // The robot watches the hand: its camera has faced it, holding still, for a while (a camera
-  // sweeping past on the way, or turned on the person from home as the arm rises, is not
-  // watching; population 2026: a hide timed from such a glance came before the robot looked).
-  const Eigen::Vector3d p_camera = arm_->T_world_camera().translation();
-  const bool still =
-      steps_ > 0 && (p_camera - last_p_world_camera_).norm() < kWatchStillSpeed_m_s * dt;
-  last_p_world_camera_ = p_camera;
-  watched_hand_s_ = still && cameraFacesHand() ? watched_hand_s_ + dt : 0.0;
-  senses.robot_camera_faces_hand = watched_hand_s_ >= kWatchingAfter_s;
+  senses.robot_camera_faces_hand =
+      hand_watch_.update(dt, arm_->T_world_camera().translation(), cameraFacesHand());
   const HumanIntent& intent = behaviour_.update(time_s() + dt, dt, senses);
   human_->applyIntent(intent, dt, object_ptrs_);
   arm_->preStep();

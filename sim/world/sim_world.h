@@ -17,6 +17,7 @@
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/contact_recorder.h"
+#include "sim/world/hand_watch.h"
 #include "sim/world/human_body.h"
 #include "sim/world/sim_object.h"
 #include "sim/world/static_scene.h"
@@ -122,12 +123,7 @@ class SimWorld {
   std::optional<RgbNoiseModel> rgb_noise_;
   std::uint64_t frame_index_ = 0;
   double camera_period_s_;
-  /// HumanSenses::robot_camera_faces_hand: the camera faced the hand, still (below 2 cm/s),
-  /// for 0.1 s (three camera frames) in a row — the robot stopped to look at it.
-  static constexpr double kWatchStillSpeed_m_s = 0.02;
-  static constexpr double kWatchingAfter_s = 0.1;
-  Eigen::Vector3d last_p_world_camera_ = Eigen::Vector3d::Zero();
-  double watched_hand_s_ = 0.0;
+  HandWatch hand_watch_;
   long steps_ = 0;
   bool robot_visible_ = true;
   std::vector<DrawItem> draw_items_;

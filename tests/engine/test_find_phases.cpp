@@ -133,6 +133,36 @@ class TestFindPhases : public QObject {
              qPrintable(QString("view y %1, the other side %2").arg(view.y()).arg(other_side_y)));
   }
 
+  void aTargetSeenThenHiddenInTheFirstLookIsVisionLost_data() {
+    QTest::addColumn<int>("frames_seen");
+    QTest::addColumn<QString>("failure");
+    QTest::newRow("one frame (a false match)") << 1 << "not_found";
+    QTest::newRow("a sighting's frames") << task::EngineSettings{}.find.sightings << "vision_lost";
+  }
+  void aTargetSeenThenHiddenInTheFirstLookIsVisionLost() {
+    // A giver who hides the hand the robot has just seen, on its first look (population 2026
+    // hidden-long draws: "not_found" although it had seen the object for 1-2 s).
+    QFETCH(int, frames_seen);
+    QFETCH(QString, failure);
+    Fixture f(task::TaskKind::FromHuman);
+    task::Phase& find = f.phase("find-object");
+    find.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    // Seen on the way to the view pose (never at it: too few for a sighting), then gone.
+    for (int i = 0; i < 200; ++i) {
+      const double t = 0.004 * (i + 1);
+      const bool seen = i % 8 == 0 && i / 8 < frames_seen;  // one camera frame per 8 cycles
+      f.target.seen = seen;
+      f.target.tracked = i / 8 < frames_seen;  // trusted between the frames that see it
+      if (seen)
+        f.target.stamp_s = 10.0 + t;
+      f.target.p_world = f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
+      cmd = {};
+      QVERIFY(find.onRunning(f.ctx, f.inputs(t), cmd).status == task::PhaseResult::Status::Running);
+    }
+    QCOMPARE(QString(find.timeoutFailure()), failure);
+  }
+
   void noViewBelowTheLowestTrackingHeight() {
     // A hand held at 0.55 m (a short person, or a low offer): looked at from 0.76 m, not from
     // its level, where the elbow cannot take the tool.

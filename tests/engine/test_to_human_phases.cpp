@@ -258,6 +258,41 @@ class TestToHumanPhases : public QObject {
     }
   }
 
+  /// Over the palm the camera is blind (the held object hides the palm); the body tracker still
+  /// sees the hand. Once neither does (the hand went behind the back), the approach holds
+  /// still and, after lost_hold_s, tracks again: it never moves on toward a hand nobody sees
+  /// (before, it went on to the frozen point and opened the gripper there).
+  void overPalmHoldsWhenNobodySeesTheHand() {
+    Fixture f;
+    f.board.holding = true;
+    const Eigen::Vector3d palm(0.65, 0.15, 0.80);
+    f.target.p_world_mean = palm;
+    f.target.p_world_skeleton_hand = palm;
+    task::Phase& phase = f.phase("over-palm");
+    phase.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    // Blind camera, the body tracker on the hand: on toward it.
+    f.target.seen = false;
+    QCOMPARE(int(phase.onRunning(f.ctx, f.inputs(0.004), cmd).status),
+             int(task::PhaseResult::Status::Running));
+    QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Pose));
+    // The hand hidden from both: hold, then back to tracking.
+    f.target.p_world_skeleton_hand.reset();
+    task::PhaseResult r;
+    double t = 0.004;
+    for (; t < 3.0; t += 0.004) {
+      cmd = {};
+      r = phase.onRunning(f.ctx, f.inputs(t), cmd);
+      if (r.status != task::PhaseResult::Status::Running)
+        break;
+      QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Hold));
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Retry));
+    QVERIFY(r.retry_to && std::string(f.phases[r.retry_to->index].name()) == "track-hand");
+    QVERIFY2(t > f.settings.lost_hold_s && t < f.settings.lost_hold_s + 0.05,
+             qPrintable(QString::number(t)));
+  }
+
   /// The hand that pointed at the cube (the pointing scenario's, 0.2 m from it) holds the pick
   /// still at the view; so does the hand then held out over the cube (0.22 m above it: in the
   /// lift's way). Once the hand is away for 0.5 s the pick goes on.

@@ -10,6 +10,7 @@
 #include "sim/scenario/population.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/ground_truth.h"
+#include "sim/world/hand_watch.h"
 #include "sim/world/scene_layout.h"
 #include "sim/world/scripted_robot.h"
 #include "sim/world/sim_world.h"
@@ -68,6 +69,7 @@ class TestWorld : public QObject {
   void eyeInHandDepthIsTheIdealThroughTheKinectModel();
   void fingersAcrossTheGraspAreaAreSeen();
   void groundTruthSaysWhoTouchesWhom();
+  void aCameraFollowingTheHandWatchesIt();
 };
 
 void TestWorld::pushingThePalmReadsTheForce() {
@@ -443,6 +445,31 @@ void TestWorld::groundTruthSaysWhoTouchesWhom() {
   const QJsonArray tcp = truth["robot"].toObject()["T_world_tcp"].toObject()["p"].toArray();
   QCOMPARE(tcp.size(), 3);
   QVERIFY(std::abs(tcp[0].toDouble() - world.arm().T_world_tcp().translation().x()) < 1e-12);
+}
+
+void TestWorld::aCameraFollowingTheHandWatchesIt() {
+  // What a hide "after the robot looks" waits for (HandWatch). dt: the physics step.
+  constexpr double dt = 1.0 / 240.0;
+  const auto watchedAfter = [&](double speed_m_s, double faces_for_s, double run_s) {
+    HandWatch watch;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (double t = 0.0; t < run_s; t += dt) {
+      p.x() += speed_m_s * dt;
+      if (watch.update(dt, p, t < faces_for_s))
+        return t;
+    }
+    return -1.0;
+  };
+  // Following a held-out hand (the step-zone tracking and the approach, 2-10 cm/s), never
+  // still: watching after the dwell.
+  for (double speed : {0.0, 0.02, 0.05, 0.095}) {
+    const double t = watchedAfter(speed, 5.0, 5.0);
+    QVERIFY2(t > HandWatch::kDwell_s - 0.02 && t < HandWatch::kDwell_s + 0.02,
+             qPrintable(QString("%1 m/s: watching at %2 s").arg(speed).arg(t)));
+  }
+  // Carried past at transport speed, or a glance shorter than the dwell: not watching.
+  QCOMPARE(watchedAfter(0.25, 5.0, 5.0), -1.0);
+  QCOMPARE(watchedAfter(0.0, 0.2, 5.0), -1.0);
 }
 
 QTEST_GUILESS_MAIN(TestWorld)
