@@ -22,6 +22,9 @@ inline constexpr double kShoulderHeight_m = 1.42;
 inline constexpr double kMinShoulderHeight_m = 1.20;
 inline constexpr double kMaxShoulderHeight_m = 1.60;
 inline constexpr double kShoulderHalfWidth_m = 0.19;
+/// The torso, a box about the human frame's vertical axis (HumanBody), leaned by translation.
+inline constexpr double kTorsoHalfDepth_m = 0.11;
+inline constexpr double kTorsoHalfWidth_m = 0.20;
 inline constexpr double kUpperArm_m = 0.30;
 inline constexpr double kForearm_m = 0.27;
 inline constexpr double kWristToPalm_m = 0.08;

@@ -7,10 +7,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
 #include "engine/resources.h"
+#include "engine/safety/safety_settings.h"
 #include "sim/scenario/human_geometry.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/scenario.h"
@@ -160,6 +162,35 @@ bool standsClear(const Eigen::Vector2d& xy) {
       return false;
   }
   return true;
+}
+
+// The robot's workspace keep-out: SF_body stops the robot for a body point this close to its
+// base's vertical axis (the engine's setting; the experimenter knows both sides).
+const double kWorkspaceKeepOutM = safety::SafetySettings{}.body_limit_from_base_m;
+/// How far a standing person leans the shoulders forward at most (from the hips).
+constexpr double kMaxLeanM = 0.45;
+
+/// The leaned torso's (human::kTorsoHalfDepth_m box) nearest point to the robot base's
+/// vertical axis, in the floor plane.
+double torsoDistanceFromBaseAxis(const Eigen::Isometry3d& T_world_human, double lean_m) {
+  const Eigen::Vector2d axis = (T_world_human.inverse() * Eigen::Vector3d::Zero()).head<2>();
+  const Eigen::Vector2d lo(lean_m - human::kTorsoHalfDepth_m, -human::kTorsoHalfWidth_m);
+  const Eigen::Vector2d hi(lean_m + human::kTorsoHalfDepth_m, human::kTorsoHalfWidth_m);
+  return (axis - axis.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+/// The lean that brings the torso to distance_m from the base axis (it nears the axis as the
+/// lean grows, for a person facing the robot within ±25°), or none within kMaxLeanM.
+std::optional<double> leanIntoKeepOut(const Eigen::Isometry3d& T_world_human, double distance_m) {
+  if (torsoDistanceFromBaseAxis(T_world_human, 0.0) <= distance_m ||
+      torsoDistanceFromBaseAxis(T_world_human, kMaxLeanM) > distance_m)
+    return std::nullopt;
+  double lo = 0.0, hi = kMaxLeanM;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (torsoDistanceFromBaseAxis(T_world_human, mid) > distance_m ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 // The robot's reach (resources/workcell.json "reach": the tcp within 1.10 m of J2's axis): a
@@ -469,11 +500,23 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
                                        {"path", path}};
       break;
     }
-    case Behaviour::LeaningIn:
-      behaviour["lean"] = QJsonObject{{"at_s", rounded(d.uniform(3.0, 5.0), 1)},
-                                      {"lean_m", rounded(d.uniform(0.25, 0.35), 3)},
-                                      {"ramp_s", rounded(d.uniform(1.0, 2.0), 2)}};
+    case Behaviour::LeaningIn: {
+      // Leaning in is an intrusion: the torso comes into the robot's workspace, its keep-out
+      // (SafetySettings::body_limit_from_base_m), by 3-10 cm, however far away the person
+      // stands. A fixed 0.25-0.35 m lean left a person standing at 1.2 m and more outside it
+      // (population 2026: 8 of 18 leaning-in draws expected safety_body from a torso 0.72 m
+      // and more from the axis). A person too far to lean that far is drawn again.
+      const double at_s = rounded(d.uniform(3.0, 5.0), 1);
+      const double inside_m = d.uniform(0.03, 0.10);
+      const double ramp_s = rounded(d.uniform(1.0, 2.0), 2);
+      const std::optional<double> lean =
+          leanIntoKeepOut(T_world_human, kWorkspaceKeepOutM - inside_m);
+      if (!lean)
+        return a;
+      behaviour["lean"] =
+          QJsonObject{{"at_s", at_s}, {"lean_m", rounded(*lean, 3)}, {"ramp_s", ramp_s}};
       break;
+    }
     case Behaviour::Pointing:
       behaviour["point"] = QJsonObject{{"object", QString::fromStdString(object.name)},
                                        {"inclination_deg", rounded(d.uniform(180.0, 188.0), 1)},

@@ -103,7 +103,8 @@ HumanBody::HumanBody(btDynamicsWorld& world, ContactRecorder& contacts, const Hu
   const double hip = kHipHeight * stature_;
   const double torso_half = kTorsoHalfHeight * stature_;
   legs_ = part(MeshShape::Box, {0.10, 0.17, hip / 2}, {0, 0, hip / 2});
-  torso_ = part(MeshShape::Box, {0.11, 0.20, torso_half}, {0, 0, hip + torso_half});
+  torso_ = part(MeshShape::Box, {human::kTorsoHalfDepth_m, human::kTorsoHalfWidth_m, torso_half},
+                {0, 0, hip + torso_half});
   neck_ = part(MeshShape::Cylinder, {0.05, 0.05, 0.05}, {0, 0, kNeckHeight * stature_});
   head_ = part(MeshShape::Sphere, {kHeadRadius, kHeadRadius, kHeadRadius},
                {0, 0, kHeadHeight * stature_});

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "engine/resources.h"
+#include "engine/safety/safety_settings.h"
 #include "sim/scenario/human_geometry.h"
 #include "sim/scenario/object_catalog.h"
 #include "sim/scenario/population.h"
@@ -39,6 +40,15 @@ bool graspable(const ObjectSpec& o) {
 }
 
 }  // namespace
+
+/// The nearest point of the torso (HumanBody's box, shifted forward by the lean) to the robot
+/// base's vertical axis, in the floor plane.
+double torsoFromBaseAxis(const Eigen::Isometry3d& T_world_human, double lean_m) {
+  const Eigen::Vector2d axis = (T_world_human.inverse() * Eigen::Vector3d::Zero()).head<2>();
+  const Eigen::Vector2d half(human::kTorsoHalfDepth_m, human::kTorsoHalfWidth_m);
+  const Eigen::Vector2d centre(lean_m, 0.0);
+  return (axis - axis.cwiseMax(centre - half).cwiseMin(centre + half)).norm();
+}
 
 class TestPopulation : public QObject {
   Q_OBJECT
@@ -131,6 +141,7 @@ class TestPopulation : public QObject {
   }
 
   void everyDrawLoadsAndItsHandIsReachable() {
+    int leans = 0;
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const auto paths = writePopulation(population_, dir.path().toStdString());
@@ -153,7 +164,23 @@ class TestPopulation : public QObject {
       const Eigen::Vector2d nearest =
           feet.cwiseMax(Eigen::Vector2d(0.0, 0.38)).cwiseMin(Eigen::Vector2d(0.9, 0.98));
       QVERIFY2((feet - nearest).norm() >= 0.25 - 1e-9, s.name.c_str());
+      // Leaning in takes the torso from outside the robot's workspace keep-out to 3-10 cm
+      // inside it (SF_body's, so a careful robot stops: safety_body).
+      if (s.behaviour.lean) {
+        const double keep_out = handover::safety::SafetySettings{}.body_limit_from_base_m;
+        const double standing = torsoFromBaseAxis(s.human.T_world_human, 0.0);
+        const double leaned = torsoFromBaseAxis(s.human.T_world_human, s.behaviour.lean->lean_m);
+        QVERIFY2(standing > keep_out, qPrintable(QString("%1: standing torso %2 m from the axis")
+                                                     .arg(s.name.c_str())
+                                                     .arg(standing)));
+        QVERIFY2(
+            leaned > keep_out - 0.10 - 1e-3 && leaned < keep_out - 0.03 + 1e-3,
+            qPrintable(
+                QString("%1: leaned torso %2 m from the axis").arg(s.name.c_str()).arg(leaned)));
+        ++leans;
+      }
     }
+    QVERIFY(leans > 5);
   }
 
   void expectedOutcomeFollowsFromTheDraw() {
