@@ -231,7 +231,33 @@ void HumanBody::attach(SimObject& object) {
   // Bullet compares per-row impulses with this; rows are solved once per fixed step.
   grip_->setBreakingImpulseThreshold(body_.grip_strength_n * dt_s_);
   world_.addConstraint(grip_.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+  // The holding arm and what its hand holds move as one: a box or a book held upright against
+  // the palm reaches past the wrist, over the forearm (population 2026: the cereal, shoe and
+  // cracker boxes and the book overlapped the kinematic forearm by 1-14 mm and were shot away
+  // as the hand moved out, the grip broken — the giver then held nothing and the robot found
+  // nothing to take). Collisions between them come back once they are apart after the release.
+  armIgnores(object, true);
   object.body().bt().activate(true);
+}
+
+void HumanBody::armIgnores(SimObject& object, bool ignore) {
+  if (ignore && arm_ignores_ != nullptr && arm_ignores_ != &object)
+    armIgnores(*arm_ignores_, false);
+  for (RigidBody* part : {upper_arm_.get(), forearm_.get()})
+    object.body().bt().setIgnoreCollisionCheck(&part->bt(), ignore);
+  arm_ignores_ = ignore ? &object : nullptr;
+}
+
+void HumanBody::restoreArmCollisionsOnceApart() {
+  if (arm_ignores_ == nullptr || arm_ignores_ == held_)
+    return;
+  for (RigidBody* part : {upper_arm_.get(), forearm_.get()}) {
+    OverlapCallback overlap(&part->bt());
+    world_.contactPairTest(&part->bt(), &arm_ignores_->body().bt(), overlap);
+    if (overlap.depth_m > 0.0)
+      return;
+  }
+  armIgnores(*arm_ignores_, false);
 }
 
 void HumanBody::release() {
@@ -275,6 +301,7 @@ void HumanBody::applyIntent(const HumanIntent& intent, double dt_s,
 
   driveHand();
   poseKinematicParts(intent);
+  restoreArmCollisionsOnceApart();
 }
 
 void HumanBody::driveHand() {

@@ -90,6 +90,9 @@ class HumanBody {
 
  private:
   void attach(SimObject& object);
+  /// Collisions between the active arm (upper arm, forearm) and object off or back on.
+  void armIgnores(SimObject& object, bool ignore);
+  void restoreArmCollisionsOnceApart();
   void release();
   void poseKinematicParts(const HumanIntent& intent);
   void driveHand();
@@ -107,6 +110,9 @@ class HumanBody {
   std::unique_ptr<RigidBody> upper_arm_, forearm_;            // active arm
   std::unique_ptr<RigidBody> rest_upper_arm_, rest_forearm_;  // the other arm hangs at the side
   std::unique_ptr<RigidBody> palm_;
+  /// The object the active arm does not collide with: the held one, and after the release
+  /// until the two are apart.
+  SimObject* arm_ignores_ = nullptr;
   std::unique_ptr<RigidBody> rest_hand_;
 
   Eigen::Isometry3d T_world_palm_target_ = Eigen::Isometry3d::Identity();

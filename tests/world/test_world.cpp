@@ -7,6 +7,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "sim/render/textures.h"
+#include "sim/scenario/human_geometry.h"
 #include "sim/scenario/population.h"
 #include "sim/scenario/scenario.h"
 #include "sim/world/ground_truth.h"
@@ -70,6 +71,7 @@ class TestWorld : public QObject {
   void fingersAcrossTheGraspAreaAreSeen();
   void groundTruthSaysWhoTouchesWhom();
   void aCameraFollowingTheHandWatchesIt();
+  void bigObjectsStayInTheGiversHand();
 };
 
 void TestWorld::pushingThePalmReadsTheForce() {
@@ -223,12 +225,15 @@ void TestWorld::regripHoldsTheObjectOutOfThePalm() {
   // way and the hand grips again where the object touches it. It must hold it there, not pushed
   // into the soft palm, or the overlap grows with every re-grip (1.7, 3.8 … 19 mm) and springs
   // back against the object the moment the hand lets go: 40–50 N on the palm, charged to the
-  // robot that grips the object then (population 2026 #166, #252, #258, all `hidden`; these two
-  // draws re-grip dozens of times). The robot stays at home here.
+  // robot that grips the object then (population 2026 #166, #252, #258, all `hidden`). Since
+  // the holding arm no longer collides with what it holds (bigObjectsStayInTheGiversHand),
+  // these three are the from-human `hidden` draws of the first 500 that still knock it out of
+  // the grip. The robot stays at home here.
   QTemporaryDir dir;
   QVERIFY(dir.isValid());
   const auto paths =
-      writePopulation({drawScenario(2026, 166), drawScenario(2026, 258)}, dir.path().toStdString());
+      writePopulation({drawScenario(2026, 23), drawScenario(2026, 252), drawScenario(2026, 266)},
+                      dir.path().toStdString());
   for (const auto& path : paths) {
     SimWorld world(loadScenario(path.string()));
     const auto offsetAlongPalmNormal = [&world] {
@@ -470,6 +475,37 @@ void TestWorld::aCameraFollowingTheHandWatchesIt() {
   // Carried past at transport speed, or a glance shorter than the dwell: not watching.
   QCOMPARE(watchedAfter(0.25, 5.0, 5.0), -1.0);
   QCOMPARE(watchedAfter(0.0, 0.2, 5.0), -1.0);
+}
+
+void TestWorld::bigObjectsStayInTheGiversHand() {
+  // A box or a book held upright against the palm reaches over the forearm: it overlapped the
+  // kinematic forearm by up to 14 mm and was shot away as the hand moved out (population 2026:
+  // #87, #185, #286, #312, #475 — the giver held nothing and the robot found nothing). The
+  // robot stays at home; the hand goes out and holds still.
+  for (const char* object : {"book", "cereal-box", "cracker-box", "shoe-box", "juice-box"}) {
+    for (const Arm arm : {Arm::Right, Arm::Left}) {
+      Scenario s = loadScenario("natural-giver");
+      s.object = object;
+      s.human.active_arm = arm;
+      s.behaviour.hold_out.palm_human = human::mirrored(s.behaviour.hold_out.palm_human, arm);
+      SimWorld world(s);
+      double farthest_m = 0.0;
+      while (world.time_s() < 6.0) {
+        world.step();
+        QVERIFY2(world.human().held() == &world.taskObject(),
+                 qPrintable(QString("%1, %2 arm: let go at %3 s")
+                                .arg(object)
+                                .arg(arm == Arm::Left ? "left" : "right")
+                                .arg(world.time_s())));
+        farthest_m = std::max(farthest_m, (world.taskObject().T_world_object().translation() -
+                                           world.human().T_world_palm().translation())
+                                              .norm());
+      }
+      // Within its own size of the palm: still in the hand, not beside it.
+      QVERIFY2(farthest_m < world.taskObject().spec().size_m.norm(),
+               qPrintable(QString("%1: %2 m from the palm").arg(object).arg(farthest_m)));
+    }
+  }
 }
 
 QTEST_GUILESS_MAIN(TestWorld)
