@@ -446,17 +446,30 @@ struct EngineSettings {
   /// palm point seen from level: ~4 cm high in natural-receiver).
   double onto_palm_depth_m = 0.10;
   /// From-human, put-down: 000 Fig. 3's "put the object on the target place", down until the
-  /// surface takes the load. The grip is rigid and so is the table: slow (2 cm/s) and ended on
-  /// the first change of the vertical force, 1 N over its reading in the air for 8 ms (two 4 ms
-  /// cycles; ours), as the object's weight leaves the gripper. With nothing met, within 4 mm of
-  /// the lowest point.
+  /// surface takes the load, ended on the first cycle with the vertical force 1 N over its
+  /// reading in the air (the object's weight leaving the gripper; ours, as touch_object: the
+  /// force's noise is ~0.05 N with an object held). The grip is rigid and so is the place:
+  /// struck at 2 cm/s the surface pushed back 24–36 N within one 4 ms cycle and 50–72 N before
+  /// the arm had stopped (population 2026: ten draws over SF_force's limits), as the juice box
+  /// did to touch_object's descent. So 2 cm/s until the tcp is slow_zone_m above where the held
+  /// object's lowest edge meets the surface (PutDownPhase: from the held box's size, the grip
+  /// and its tilt in the pads), and slow_speed_m_s from there: the contact's peak is the
+  /// surface's stiffness times the speed times the few cycles the arm takes to stop (at 3 mm/s
+  /// touch_object's peak on the juice box was 11.3 N). Ours, measured on the population (see
+  /// the commit): 5 mm/s and 1.5 cm. With nothing met, within 4 mm of the lowest point.
   control::GuardedDescentSettings put_down{
       .speed_m_s = 0.02,
+      .slow_zone_m = 0.015,
+      .slow_speed_m_s = 0.005,
       .contact = {control::ForceAxis::WorldUp, 1.0},
-      .hold_s = 0.008,
+      .hold_s = 0.0,
       .hold_comparison = control::HoldComparison::AtLeast,
       .tolerance_m = 0.004,
   };
+  /// Put-down reads the held object's tilt from the wrist's moment only when the wrist bears at
+  /// least this much of its weight (ours: 20 times the force's noise; lighter objects hang as
+  /// held, their lowest edge where the grip puts it).
+  double put_down_min_weight_n = 1.0;
   /// The lowest point: the object's bottom this far below the place's surface (ours).
   double put_down_below_place_m = 0.03;
 };

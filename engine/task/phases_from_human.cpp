@@ -211,8 +211,16 @@ Eigen::Isometry3d overPlace(const PhaseContext& ctx, const PhaseInputs& in) {
 }
 
 /// 000 Fig. 3: "put the object on the target place": down until the surface takes the load.
-/// The grip is rigid and so is the table: a slow guarded descent that ends on the first change
-/// of the vertical force (EngineSettings::put_down), the object's weight leaving the gripper.
+/// The grip is rigid and so is the place: struck at the carry's 2 cm/s, the surface pushed back
+/// 24–36 N within one 4 ms cycle and 50–72 N before the arm had stopped (population 2026: ten
+/// draws tripped SF_force's 60 N, or its 25 N, in put-down or the release after it, mostly the
+/// cracker box and the book). So the descent goes slowly for the last part above where the
+/// object's lowest edge meets the surface (EngineSettings::put_down), and ends on the first
+/// cycle with the vertical force 1 N over its reading in the air, the object's weight leaving
+/// the gripper. Where that edge is: a long box gripped at its near face turns in the pads
+/// under its own weight, its far end down, and met the place 2–4 cm higher than held upright;
+/// the wrist's moment says how far its centre of mass lies ahead of the pads, and so how far
+/// it turned (heldObjectTilt).
 class PutDownPhase : public Phase {
  public:
   const char* name() const override { return "put-down"; }
@@ -220,9 +228,15 @@ class PutDownPhase : public Phase {
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
     control::GuardedDescentGoal goal;
     goal.T_world_goal = abovePlace(ctx, in, -ctx.settings.put_down_below_place_m);
+    lowest_below_tcp_m_ = 0.0;
+    goal.z_world_slow_from_m = contactHeight(ctx, in);
     control::startGuardedDescent(ctx.settings.put_down, goal, in.f_ext_world.head<3>(), descent_);
   }
   PhaseResult onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) override {
+    // Above the slow zone the object hangs free and the moment is read again each cycle (the
+    // carry's stop may still swing it at the start); the lowest estimate so far is kept.
+    if (descent_.contact_s == 0.0)
+      descent_.goal.z_world_slow_from_m = contactHeight(ctx, in);
     const control::DescentStatus status = control::stepGuardedDescent(
         ctx.settings.put_down, descent_, in.arm->T_world_tcp, in.f_ext_world.head<3>(), in.dt_s);
     out.motion = PhaseCommand::Motion::Pose;
@@ -234,7 +248,28 @@ class PutDownPhase : public Phase {
   }
 
  private:
+  /// The tcp's height at which the held object's lowest edge touches the place: the place's
+  /// surface plus how far below the tcp that edge lies (the deepest estimate of this descent).
+  double contactHeight(const PhaseContext& ctx, const PhaseInputs& in) {
+    const Eigen::Vector3d& size = ctx.task.object.size_m;
+    Eigen::Vector3d ahead = in.arm->T_world_tcp.linear().col(2);
+    ahead.z() = 0.0;
+    double tilt = 0.0;
+    if (ahead.norm() > 1e-6) {
+      const std::optional<double> com_ahead = heldObjectComAhead(
+          in.f_ext_world, in.arm->T_world_sensor.translation(), in.arm->T_world_tcp.translation(),
+          ahead.normalized(), ctx.settings.put_down_min_weight_n);
+      if (com_ahead)
+        tilt = heldObjectTilt(ctx.gripper, size, *com_ahead);
+    }
+    lowest_below_tcp_m_ =
+        std::max(lowest_below_tcp_m_,
+                 heldObjectLowestBelowTcp(ctx.gripper, size, tilt) + ctx.board.grasp_lift_m);
+    return ctx.task.place.p_world.z() + lowest_below_tcp_m_;
+  }
+
   control::GuardedDescentState descent_;
+  double lowest_below_tcp_m_ = 0.0;
 };
 
 Eigen::Isometry3d upFromPlace(const PhaseContext& ctx, const PhaseInputs& in) {

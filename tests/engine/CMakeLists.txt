@@ -23,6 +23,8 @@ handover_add_test(test_close_phase SOURCES test_close_phase.cpp
   LIBS handover_task LABELS quick)
 handover_add_test(test_grasp_over_hand SOURCES test_grasp_over_hand.cpp
   LIBS handover_task LABELS quick)
+handover_add_test(test_put_down SOURCES test_put_down.cpp
+  LIBS handover_task LABELS quick)
 handover_add_test(test_target_estimator SOURCES test_target_estimator.cpp
   LIBS handover_task LABELS quick)
 handover_add_test(test_find_phases SOURCES test_find_phases.cpp
