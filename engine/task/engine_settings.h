@@ -105,6 +105,16 @@ struct ClosePhaseSettings {
   /// and the grasp is tried again higher. Ours: truth closes stop within 1.5 mm of the
   /// object's side (above); 3 mm more is the pads' and the objects' tolerance.
   double narrower_than_object_m = 0.003;
+  /// The same for a round object ("cylinder"): flat pads close on its side along a line, where
+  /// the pressure is far higher than on a face, and stop narrower than its diameter with
+  /// nothing but the object between them. Measured (population 2026, truth, the simulator's
+  /// contacts at the end of each close: the fingers on the object only, none on the hand): the
+  /// pill bottle (4.5 cm) 37.5–44.4 mm, the spice jar (5 cm) 44.9–48.1 mm, the blue mug (7.8 cm)
+  /// 74.0–78.0 mm — up to 7.5 mm under; with 3 mm, seven draws (pop-2026-2, -81, -95, -213,
+  /// -386, -463 and -462, whose 13 mm short grasp stopped 9 mm under) opened on the object four
+  /// times and ended `dropped`. Ours: 8 mm; the giver's palm alone (2.8 cm) is 17 mm or more
+  /// under every round catalogue object.
+  double narrower_than_round_object_m = 0.008;
 };
 
 /// MovePhase: to a pose computed on entry, at one of the move speeds of EngineSettings.

@@ -359,12 +359,16 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   // Pressing, stopped narrower than any side of the (rigid) object and not shut: they squeeze
   // something soft, the giver's palm under the object (pop-2026-411: a 5 cm cube, the pads at
   // 4.4 cm on the 2.8 cm palm, 20 N a finger for the whole wait-release, 42.6 N on the hand).
+  // Flat pads on a round object's side bear on a line, not a face, and stop narrower than its
+  // diameter on their own (ClosePhaseSettings::narrower_than_round_object_m).
   const double narrowest_m = ctx.task.object.size_m.minCoeff();
+  const double narrower_m = ctx.task.object.shape == "cylinder" ? s.narrower_than_round_object_m
+                                                                : s.narrower_than_object_m;
   const bool squeezing =
       in.state->gripper_force_n > s.pressing_fraction * ctx.settings.grip_force_n;
   if (human_holds_ && narrowest_m > 0.0 && squeezing &&
       in.state->gripper_width_m > s.closed_width_m &&
-      in.state->gripper_width_m < narrowest_m - s.narrower_than_object_m) {
+      in.state->gripper_width_m < narrowest_m - narrower_m) {
     return openRaisedAndRetry(
         ctx, out, "safety_hand",
         "the fingers stopped narrower than the object: squeezing the hand under it");

@@ -200,6 +200,38 @@ class TestClosePhase : public QObject {
     QCOMPARE(cmd.gripper->width_m, f.settings.open_width_m);
     QCOMPARE(f.board.grasp_raise_m, f.settings.blocked_grasp_raise_m);
   }
+
+  /// The pill bottle (4.5 cm, round) with the pads stopped at 3.96 cm, pressing: what
+  /// pop-2026-213's pads did with nothing but the bottle between them (the simulator's
+  /// contacts: both fingers on the bottle, none on the hand) — held. Before: taken for the
+  /// hand under it, opened four times, `dropped`. At the palm's 2.8 cm (the control row) they
+  /// still open.
+  void aRoundObjectStopsNarrowerOnItsOwn_data() {
+    QTest::addColumn<double>("width_m");
+    QTest::addColumn<bool>("holds");
+    QTest::newRow("on the bottle, 5.4 mm under its diameter") << 0.0396 << true;
+    QTest::newRow("on the palm under it") << 0.028 << false;
+  }
+  void aRoundObjectStopsNarrowerOnItsOwn() {
+    QFETCH(double, width_m);
+    QFETCH(bool, holds);
+    Fixture f(task::TaskKind::FromHuman);
+    f.task.object.id = 11;
+    f.task.object.shape = "cylinder";
+    f.task.object.size_m = Eigen::Vector3d(0.045, 0.045, 0.09);  // the white pill bottle
+    task::Phase& close = f.close();
+    close.onStart(f.ctx, f.inputs(0.0));
+    f.state.gripper_width_m = width_m;
+    f.state.gripper_force_n = f.settings.grip_force_n;
+    task::PhaseResult r;
+    for (int i = 0; i < 200 && r.status == task::PhaseResult::Status::Running; ++i) {
+      task::PhaseCommand cmd;
+      r = close.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
+    }
+    QCOMPARE(int(r.status),
+             int(holds ? task::PhaseResult::Status::Success : task::PhaseResult::Status::Retry));
+    QCOMPARE(f.board.holding, holds);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestClosePhase)
