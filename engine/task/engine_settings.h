@@ -61,6 +61,11 @@ struct TrackSettings {
   double centred_z_m = 0.03;
   /// …for longer than this, with the hand stable (HandStabilitySettings) and seen (ours).
   double centred_s = 0.2;
+  /// Tracking starts with the tcp nearer the target than this (back from a failed close or an
+  /// approach; tracking itself keeps tracking_standoff_m + grasp depth, 0.42 m): it backs off
+  /// along the tool axis to the tracking distance first, the fingers opened only clear of the
+  /// object (ours: half the tracking distance; the open fingers reach 5 cm to each side).
+  double back_off_within_m = 0.2;
 };
 
 /// ApproachPhase's waypoints and tolerances.

@@ -120,11 +120,31 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
 
 // --- TrackPhase -----------------------------------------------------------------------------
 
-void TrackPhase::onStart(PhaseContext& ctx, const PhaseInputs&) {
+void TrackPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   lost_s_ = 0.0;
   stability_ = control::HandStability(ctx.settings.stability);
   last_stamp_s_ = -1.0;
   centred_cycles_ = 0;
+  // Back here from a close that failed (or an approach the hand left) with the pads still at
+  // the object, in the giver's hand: straight back along the tool axis to the tracking
+  // distance first, the fingers opened only clear of the object's widest side. Opened all the
+  // way there, the palm-side finger swept into the palm beside the object, and held still
+  // there (the target unseen below the Kinect's range) the pads stayed in the hand's way
+  // (population 2026: 20–45 N on the wrist 0.4–0.5 s after the retry, pop-2026-120, -414).
+  backing_off_ = false;
+  if (!ctx.board.holding && in.target->stamp_s >= 0.0 &&
+      (in.arm->T_world_tcp.translation() - in.target->p_world).norm() <
+          ctx.settings.track.back_off_within_m) {
+    backing_off_ = true;
+    // As the tool stands (a pitched grasp too): turning it with the pads at the object would
+    // lever it out of the hand.
+    const Eigen::Matrix3d& R = in.arm->T_world_tcp.linear();
+    const Eigen::Vector3d axis = R.col(2);
+    const double along = (in.target->p_world - in.arm->T_world_tcp.translation()).dot(axis);
+    const double back_m =
+        std::max(0.0, ctx.settings.tracking_standoff_m + ctx.gripper.grasp_depth_m - along);
+    T_world_back_ = makePose(R, in.arm->T_world_tcp.translation() - axis * back_m);
+  }
 }
 
 PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, PhaseCommand& out) {
@@ -133,6 +153,20 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   out.perception.object_id = ctx.task.object.id;
   out.needs_vision = true;
   out.near_human = true;
+  if (backing_off_) {
+    const double widest_m = std::max(ctx.task.object.size_m.x(), ctx.task.object.size_m.y());
+    out.gripper = GripperCommand{std::min(ctx.settings.open_width_m,
+                                          widest_m + ctx.settings.close_phase.wider_than_object_m),
+                                 ctx.settings.grip_force_n};
+    out.needs_vision = false;  // the target is nearer than the camera can see
+    out.motion = PhaseCommand::Motion::Pose;
+    out.T_world_goal = T_world_back_;
+    out.max_speed_m_s = ctx.settings.approach_speed_m_s;
+    out.retreat = true;
+    if (positionError(in.arm->T_world_tcp, T_world_back_) < ctx.settings.approach_phase.waypoint_m)
+      backing_off_ = false;
+    return PhaseResult::running();
+  }
   if (!ctx.board.holding)
     out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
   if (!target.tracked) {

@@ -94,6 +94,10 @@ class TrackPhase : public Phase {
   perception::Goal goal_;
   GoalOffset offset_;
   PhaseRef find_phase_;
+  /// Started with the tcp at the target (a retry from the close or the approach): backing off
+  /// along the tool axis to the tracking distance first.
+  bool backing_off_ = false;
+  Eigen::Isometry3d T_world_back_ = Eigen::Isometry3d::Identity();
   control::HandStability stability_;
   double last_stamp_s_ = -1.0;
   int centred_cycles_ = 0;

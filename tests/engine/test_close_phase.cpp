@@ -232,6 +232,53 @@ class TestClosePhase : public QObject {
              int(holds ? task::PhaseResult::Status::Success : task::PhaseResult::Status::Retry));
     QCOMPARE(f.board.holding, holds);
   }
+
+  /// Back in tracking after a close that failed, the pads still at the cube in the giver's
+  /// hand (the target 2 cm ahead, unseen below the Kinect's range): straight back along the
+  /// tool axis to the tracking distance, a retreat, the fingers opened only clear of the
+  /// cube's widest side. Before: the fingers opened all the way (the palm-side one swept into
+  /// the palm beside the object) and the tool held still in the hand's way (pop-2026-120,
+  /// -414: 40 N and 24 N on the wrist within 0.5 s). Tracking from its distance (the control
+  /// row) opens them fully, as before.
+  void backInTrackingFromTheObjectItBacksOffFirst_data() {
+    QTest::addColumn<double>("target_ahead_m");
+    QTest::addColumn<bool>("backs_off");
+    QTest::newRow("at the cube, after a failed close") << 0.02 << true;
+    QTest::newRow("at the tracking distance") << 0.42 << false;
+  }
+  void backInTrackingFromTheObjectItBacksOffFirst() {
+    QFETCH(double, target_ahead_m);
+    QFETCH(bool, backs_off);
+    Fixture f(task::TaskKind::FromHuman);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    f.board.T_world_home.linear() = R;
+    f.arm.T_world_tcp.linear() = R;
+    f.arm.T_world_tcp.translation() = Eigen::Vector3d(0.75, 0.0, 0.90);
+    f.target.stamp_s = 9.0;
+    f.target.tracked = false;
+    f.target.seen = false;
+    f.target.p_world = f.arm.T_world_tcp.translation() + R.col(2) * target_ahead_m;
+    task::Phase& track = f.phase("track-object");
+    track.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    const task::PhaseResult r = track.onRunning(f.ctx, f.inputs(0.004), cmd);
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Running));
+    QVERIFY(cmd.gripper.has_value());
+    if (!backs_off) {
+      QCOMPARE(cmd.gripper->width_m, f.settings.open_width_m);
+      QVERIFY(!cmd.retreat);
+      return;
+    }
+    QVERIFY(cmd.gripper->width_m <= 0.05 + f.settings.close_phase.wider_than_object_m + 1e-12);
+    QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Pose));
+    QVERIFY(cmd.retreat);
+    const Eigen::Vector3d back = cmd.T_world_goal.translation() - f.arm.T_world_tcp.translation();
+    QVERIFY(back.dot(R.col(2)) < -0.3);                             // back along the tool axis…
+    QVERIFY((back - back.dot(R.col(2)) * R.col(2)).norm() < 1e-9);  // …and only along it
+    QVERIFY((f.target.p_world - cmd.T_world_goal.translation()).norm() >=
+            f.settings.tracking_standoff_m);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestClosePhase)
