@@ -64,8 +64,10 @@ struct TrackSettings {
   /// Tracking starts with the tcp nearer the target than this (back from a failed close or an
   /// approach; tracking itself keeps tracking_standoff_m + grasp depth, 0.42 m): it backs off
   /// along the tool axis to the tracking distance first, the fingers opened only clear of the
-  /// object (ours: half the tracking distance; the open fingers reach 5 cm to each side).
-  double back_off_within_m = 0.2;
+  /// object (ours: the open fingers reach 5 cm to each side of the tcp and the pads 2.5 cm ahead
+  /// of it, so within 10 cm they are at the object; farther, an approach the hand left, the
+  /// tracking's own step zones take the tcp back as before).
+  double back_off_within_m = 0.10;
 };
 
 /// ApproachPhase's waypoints and tolerances.
@@ -485,6 +487,10 @@ struct EngineSettings {
   /// least this much of its weight (ours: 20 times the force's noise; lighter objects hang as
   /// held, their lowest edge where the grip puts it).
   double put_down_min_weight_n = 1.0;
+  /// …and takes the box as upright while its centre of mass lies within this of where the
+  /// upright box has it (ours: the moment's error, the tool's gravity model and the grasp's
+  /// few millimetres; the cracker box tilted 10° moves it 1.4 cm, 20° 3.1 cm).
+  double put_down_tilt_noise_m = 0.01;
   /// The lowest point: the object's bottom this far below the place's surface (ours).
   double put_down_below_place_m = 0.03;
 };

@@ -259,7 +259,11 @@ class PutDownPhase : public Phase {
       const std::optional<double> com_ahead = heldObjectComAhead(
           in.f_ext_world, in.arm->T_world_sensor.translation(), in.arm->T_world_tcp.translation(),
           ahead.normalized(), ctx.settings.put_down_min_weight_n);
-      if (com_ahead)
+      // A centre of mass within the moment's error of where the upright box has it is no
+      // tilt: on a short object (a cup: 1.5 cm ahead, 1.5 cm below) that error alone would
+      // read as tens of degrees.
+      const double upright_ahead = 0.5 * size.x() - ctx.gripper.grasp_depth_m;
+      if (com_ahead && std::abs(*com_ahead - upright_ahead) > ctx.settings.put_down_tilt_noise_m)
         tilt = heldObjectTilt(ctx.gripper, size, *com_ahead);
     }
     lowest_below_tcp_m_ =
