@@ -129,6 +129,44 @@ void GuardedRobot::retreat(const MotionCommand& away, const SafetyVerdict& verdi
   ++retreats_;
 }
 
+void GuardedRobot::relieve(const MotionCommand& along, const SafetyVerdict& verdict) {
+  if (!fromSupervisor(verdict)) {
+    refuse("relief refused: the verdict is not the supervisor's newest");
+    protectiveStop();
+    return;
+  }
+  if (verdict.trip == Trip::None) {
+    move(along, verdict);
+    return;
+  }
+  if (!verdict.relief_allowed) {
+    refuse("relief refused: no SF_force trip with a known push and a fresh link");
+    protectiveStop();
+    return;
+  }
+  if (along.kind != MotionCommand::Kind::TcpTwist || !finite(along)) {
+    refuse("relief refused: only a finite tcp twist can be judged to follow the push");
+    protectiveStop();
+    return;
+  }
+  const Eigen::Vector3d v = along.twist_world.head<3>();
+  const Eigen::Vector3d& f = verdict.f_world;
+  const double speed = v.norm();
+  const double push = f.norm();
+  // Along the push: within the cone about the measured force, and no rotation (a turning
+  // gripper sweeps into whatever is near).
+  if (speed <= 0.0 || !(push > 0.0) ||
+      v.dot(f) < std::cos(settings_.retreat_cone_half_angle_rad) * speed * push ||
+      along.twist_world.tail<3>().norm() > 0.0) {
+    refuse("relief refused: the velocity does not follow the push on the tool");
+    protectiveStop();
+    return;
+  }
+  const double scale = std::min(1.0, settings_.retreat_max_speed_m_s / speed);
+  send(scaled(along, scale));
+  ++reliefs_;
+}
+
 void GuardedRobot::gripper(const GripperCommand& wanted, const SafetyVerdict& verdict) {
   if (!fromSupervisor(verdict)) {
     refuse("gripper refused: the verdict is not the supervisor's newest");

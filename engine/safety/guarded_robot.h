@@ -48,6 +48,12 @@ class GuardedRobot {
   /// sends `away` if it is a tcp twist whose linear velocity points within the retreat cone
   /// away from the human, slowed to the retreat limits; anything else is refused and stops.
   void retreat(const MotionCommand& away, const SafetyVerdict& verdict);
+  /// Like move() without a trip. With an SF_force trip that allows relief
+  /// (verdict.relief_allowed), sends `along` if it is a tcp translation (no rotation) whose
+  /// velocity lies within the retreat cone about the measured push (verdict.f_world), slowed
+  /// to the retreat speed: the tool gives way to what presses on it, which can only lower that
+  /// force. Anything else is refused and stops.
+  void relieve(const MotionCommand& along, const SafetyVerdict& verdict);
   /// Sends the command unless it closes (target width below the reference width — the lower of
   /// the measured and the last commanded width — or more force at no wider a target) while the
   /// verdict forbids closing. Opening is allowed, except on a link trip (nothing is sent then).
@@ -64,6 +70,7 @@ class GuardedRobot {
   int refusedCount() const { return refused_; }   ///< Commands not forwarded.
   int stopCount() const { return stops_; }        ///< Protective stops sent.
   int retreatCount() const { return retreats_; }  ///< Retreat commands forwarded.
+  int reliefCount() const { return reliefs_; }    ///< Relief commands forwarded.
   /// Why the most recent refusal happened ("" if none yet).
   const std::string& lastRefusal() const { return last_refusal_; }
 
@@ -85,6 +92,7 @@ class GuardedRobot {
   int refused_ = 0;
   int stops_ = 0;
   int retreats_ = 0;
+  int reliefs_ = 0;
   std::string last_refusal_;
 };
 

@@ -53,6 +53,9 @@ CheckedSettings checkSettings(const SafetySettings& wanted) {
                  "force_limit_free_n", "N", iso, notes);
   positiveAtMost(s.force_limit_contact_n, defaults.force_limit_contact_n, kHandContactCeilingN,
                  "force_limit_contact_n", "N", iso, notes);
+  positiveAtMost(s.force_relief_until_n, defaults.force_relief_until_n,
+                 std::min(s.force_limit_free_n, s.force_limit_toward_human_n),
+                 "force_relief_until_n", "N", "the SF_force limits: relief ends below them", notes);
 
   positiveAtMost(s.body_limit_from_camera_m, defaults.body_limit_from_camera_m, 10.0,
                  "body_limit_from_camera_m", "m", sane, notes);

@@ -70,6 +70,13 @@ struct SafetySettings {
   /// being driven by the human's hand), when not moving toward the human. 60 N: the simulated
   /// person's grip gives way at 60 N, and it stays well inside the JR3 range.
   double force_limit_contact_n = 60.0;
+  /// After an SF_force trip the tool gives way along the push (SafetyVerdict::relief_allowed,
+  /// GuardedRobot::relieve) until the force has fallen to this; a rigid protective stop held
+  /// the push: a person pressing on the stopped arm kept 26–31 N on the wrist for the whole
+  /// stop (population 2026, truth: pop-2026-22). 12 N (ours): above the weight of the heaviest
+  /// catalogue object (the 0.95 kg jar, 9.3 N), which is in the tared reading while it is
+  /// held, so the relief does not sink under it; half the 25 N limit.
+  double force_relief_until_n = 12.0;
 
   // --- Vision loss (004 §VI-A: "the speed is reduced and if the hand is not recognized for a
   // specific amount of time, the servoing loop is aborted").

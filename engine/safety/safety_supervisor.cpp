@@ -59,6 +59,7 @@ void SafetySupervisor::reset() {
   verdict_.speed_scale = 0.0;  // nothing moves before the first evaluation
   verdict_.forbid_close = true;
   verdict_.retreat_allowed = false;
+  verdict_.relief_allowed = false;
   say("not evaluated yet");
   armed_ = false;
 }
@@ -206,6 +207,9 @@ const SafetyVerdict& SafetySupervisor::evaluate(const SafetyInputs& in) {
   verdict_.moving_toward_human = movingToward(in.v_world_tcp_commanded, u);
   verdict_.force_n =
       finite(in.f_world_tool) ? in.f_world_tool.norm() : std::numeric_limits<double>::quiet_NaN();
+  verdict_.f_world = finite(in.f_world_tool)
+                         ? in.f_world_tool
+                         : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   verdict_.force_limit_n = verdict_.moving_toward_human ? s.force_limit_toward_human_n
                            : in.expect_contact          ? s.force_limit_contact_n
                                                         : s.force_limit_free_n;
@@ -253,10 +257,13 @@ const SafetyVerdict& SafetySupervisor::evaluate(const SafetyInputs& in) {
     // Away is known only with a direction, and only while the link still gives fresh states.
     const bool link_fresh = now - last_answer_s_ <= s.state_stale_s;
     verdict_.retreat_allowed = tripAllowsRetreat(verdict_.trip) && link_fresh && !u.isZero();
+    verdict_.relief_allowed = verdict_.trip == Trip::Force && link_fresh && !in.sensor_saturated &&
+                              std::isfinite(verdict_.force_n);
     return verdict_;
   }
 
   verdict_.retreat_allowed = false;
+  verdict_.relief_allowed = false;
   const double separation_scale = separationSpeedScale(
       body_distance_m, s.separation_stop_m, s.separation_full_speed_m, s.separation_min_scale);
   const bool unseen = in.needs_target && !in.target_seen;

@@ -28,6 +28,12 @@ struct SafetyVerdict {
   bool forbid_close = true;
   /// A trip that still allows an explicit retreat away from the human (see GuardedRobot).
   bool retreat_allowed = false;
+  /// An SF_force trip whose push is still known (a finite reading, not saturated) while the
+  /// link gives fresh states: the guard lets the tool give way along that push
+  /// (GuardedRobot::relieve), so that a protective stop does not hold the arm rigid against a
+  /// person who goes on pressing (ISO/TS 15066 §5.5.5: after a contact the person must be able
+  /// to free themselves; Haddadin et al. 2008's reflex reaction instead of a rigid stop).
+  bool relief_allowed = false;
   /// The unit direction toward the human used this cycle; zero when unknown.
   Eigen::Vector3d u_world_toward_human = Eigen::Vector3d::Zero();
 
@@ -39,7 +45,9 @@ struct SafetyVerdict {
   /// How fast the commanded tcp velocity closes on that point (m/s, negative: away); 0 when
   /// none is in view, NaN for a non-finite command.
   double body_closing_speed_m_s = 0.0;
-  double force_n = 0.0;        ///< |tared tool force|.
+  double force_n = 0.0;  ///< |tared tool force|.
+  /// The tared tool force itself (world frame); NaN when the reading is not finite.
+  Eigen::Vector3d f_world = Eigen::Vector3d::Zero();
   double force_limit_n = 0.0;  ///< The SF_force limit that applied to this cycle's motion.
   bool moving_toward_human = false;
   std::uint64_t cycle = 0;  ///< Evaluations since construction.

@@ -166,7 +166,20 @@ void CommandPipeline::send(const PhaseCommand& cmd, const PhaseInputs& in, const
   if (cmd.gripper)
     guard_.gripper(*cmd.gripper, verdict);
   if (verdict.trip != safety::Trip::None) {
-    if (cmd.retreat && verdict.retreat_allowed) {
+    // After an SF_force trip the tool gives way along the push while it is above the relief
+    // level, whatever the phase asks (the safe end's stop holds, its back-away may push into
+    // what presses): a rigid stop kept a person pressing on the arm at 26–31 N (pop-2026-22).
+    // The admittance's damping sets the speed ((|f| − relief) / D); the guard caps it at the
+    // retreat speed and checks that it follows the push.
+    const double relief_n = supervisor_.settings().force_relief_until_n;
+    if (verdict.relief_allowed && verdict.force_n > relief_n) {
+      MotionCommand along;
+      along.kind = MotionCommand::Kind::TcpTwist;
+      along.twist_world.head<3>() =
+          verdict.f_world / verdict.force_n *
+          ((verdict.force_n - relief_n) / settings_.admittance.damping_ns_m.maxCoeff());
+      guard_.relieve(along, verdict);
+    } else if (cmd.retreat && verdict.retreat_allowed) {
       MotionCommand away;
       away.kind = MotionCommand::Kind::TcpTwist;
       away.twist_world = twist;

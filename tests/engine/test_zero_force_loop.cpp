@@ -9,6 +9,7 @@
 #include "engine/control/arm_model.h"
 #include "engine/perception/perception.h"
 #include "engine/robot/robot_link.h"
+#include "engine/safety/guarded_robot.h"
 #include "engine/task/engine.h"
 #include "scripted_robot.h"
 #include "sim/physics/arm_params.h"
@@ -24,11 +25,14 @@ struct Run {
   std::string phase;
   int stops = 0;
   bool contact_event = false;
+  /// What the last cycle sent (Hold: nothing, or a protective stop).
+  MotionCommand::Kind last_kind = MotionCommand::Kind::Hold;
 };
 
 /// Starts from-human at home (its first phase raises the tool 0.3 m: a motion near the human,
-/// nothing held), runs `before_s`, then pushes on the tool with `f_world` for `push_s`.
-Run run(bool zero_force_loop, const Eigen::Vector3d& f_world, double push_s) {
+/// nothing held), runs `before_s`, then pushes on the tool with `f_world` for `push_s` (the first
+/// 20 ms of the push with `first_n` along it instead, when given).
+Run run(bool zero_force_loop, const Eigen::Vector3d& f_world, double push_s, double first_n = 0.0) {
   task::EngineSettings options;
   options.zero_force_loop = zero_force_loop;
   test::EngineOnScriptedRobot robot(options);
@@ -46,15 +50,21 @@ Run run(bool zero_force_loop, const Eigen::Vector3d& f_world, double push_s) {
       // What the world puts on the tool, as the sensor (flange axes) reads it: q does not
       // change, so the tare's gravity still holds.
       const Eigen::Matrix3d R_world_sensor = engine.arm().T_world_sensor.linear();
+      const bool first = t < 0.3 + 0.02 && first_n > 0.0;
+      const Eigen::Vector3d f = first ? Eigen::Vector3d(f_world.normalized() * first_n) : f_world;
       link.state_.wrench_sensor = w_rest;
-      link.state_.wrench_sensor.head<3>() += R_world_sensor.transpose() * f_world;
+      link.state_.wrench_sensor.head<3>() += R_world_sensor.transpose() * f;
     }
+    link.last_motion = MotionCommand::hold();
     engine.update(t);
+    r.last_kind = link.last_motion.kind;
     for (const task::EngineEvent& e : engine.drainEvents())
       r.contact_event |= e.text.find("zero-force loop") != std::string::npos;
   }
   if (link.last_motion.kind == MotionCommand::Kind::JointVelocity)
     r.v_world_tcp = (engine.arm().J_world_tcp * link.last_motion.qd).head<3>();
+  else if (link.last_motion.kind == MotionCommand::Kind::TcpTwist)
+    r.v_world_tcp = link.last_motion.twist_world.head<3>();
   r.phase = engine.phaseName();
   r.stops = link.stops;
   return r;
@@ -97,6 +107,32 @@ class TestZeroForceLoop : public QObject {
     // Along the force, at the admittance's steady speed (8 N − 1.5 N dead band) / 50 N·s/m.
     QVERIFY2(r.v_world_tcp.normalized().dot(push.normalized()) > 0.95, "it yields to the push");
     QVERIFY(std::abs(r.v_world_tcp.norm() - 6.5 / 50.0) < 0.02);
+  }
+
+  /// A push over SF_force's 25 N trips it, and while the push goes on the tool gives way along
+  /// it at the retreat speed instead of being held rigid against it: the protective stop held a
+  /// person pressing on the stopped arm at 26–31 N for the whole stop (pop-2026-22, truth), and
+  /// the back-away after it can push into what presses (pop-2026-452: the lift's tool pressed
+  /// down by the leaning person's arm, 22 N for 20 s).
+  void aPushOverTheLimitIsGivenWayToNotHeld() {
+    const Eigen::Vector3d push(0.0, 0.0, -35.0);
+    const Run r = run(true, push, 0.6);
+    // SF_force tripped: the episode is in its safe end.
+    QVERIFY2(r.phase == "stop" || r.phase == "let-go" || r.phase == "back-away", r.phase.c_str());
+    QCOMPARE(int(r.last_kind), int(MotionCommand::Kind::TcpTwist));
+    QVERIFY2(r.v_world_tcp.normalized().dot(push.normalized()) > 0.99,
+             qPrintable(QString("%1 %2 %3")
+                            .arg(r.v_world_tcp.x())
+                            .arg(r.v_world_tcp.y())
+                            .arg(r.v_world_tcp.z())));
+    QVERIFY(std::abs(r.v_world_tcp.norm() - safety::GuardSettings{}.retreat_max_speed_m_s) < 1e-6);
+    // Below the relief level (12 N, more than any catalogue object weighs) it is held still:
+    // over SF_force's limit for the first 20 ms, then 10 N.
+    const Run weak = run(true, Eigen::Vector3d(0.0, 0.0, -10.0), 0.6, 30.0);
+    QVERIFY2(weak.phase == "stop" || weak.phase == "let-go" || weak.phase == "back-away",
+             weak.phase.c_str());
+    // (still, or the safe end's back-away: not down along the push)
+    QVERIFY(weak.last_kind == MotionCommand::Kind::Hold || weak.v_world_tcp.z() > -1e-9);
   }
 
   void aPushBelowTheThresholdOrTooShortIsNoContact_data() {

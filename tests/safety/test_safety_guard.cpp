@@ -1,6 +1,7 @@
 // The guard: after a trip it never forwards motion, only stops; it refuses a close while
 // closing is forbidden; it scales commands by the verdict; a retreat passes only away from the
-// human and only for trips that allow one; a verdict that is not the supervisor's newest is
+// human and only for trips that allow one; after an SF_force trip the tool may give way along
+// the push (relief), and only along it; a verdict that is not the supervisor's newest is
 // refused. A fake RobotLink records what reaches the robot.
 #include <QTest>
 #include <cmath>
@@ -108,6 +109,7 @@ class TestSafetyGuard : public QObject {
   void allowsOpeningOnATripButNothingOnALinkTrip();
   void retreatOnlyAwayFromTheHuman();
   void retreatRefusedForLinkTripsAndUnknownDirection();
+  void reliefOnlyAlongThePushAfterAForceTrip();
   void stopIsAlwaysAllowed();
 };
 
@@ -323,6 +325,43 @@ void TestSafetyGuard::retreatOnlyAwayFromTheHuman() {
   r.guard.retreat(twist({0.1, 0, 0}), r.cycle(healthyInputs(0.01)));
   QCOMPARE(r.link.motions.size(), std::size_t(1));
   QCOMPARE(r.link.motions.back().twist_world.x(), 0.1);
+}
+
+/// After SF_force the tool may give way to what presses on it (pop-2026-22: a rigid stop held a
+/// person pressing on the arm at 26–31 N): along the measured push, slowed to the retreat speed,
+/// without rotation; not against or across the push, and not for any other trip.
+void TestSafetyGuard::reliefOnlyAlongThePushAfterAForceTrip() {
+  const GuardSettings g;
+  {
+    Rig r;
+    const SafetyVerdict& v = r.trip(Trip::Force);  // 80 N up on the tool
+    QVERIFY(v.relief_allowed);
+    QVERIFY(v.f_world.isApprox(Eigen::Vector3d(0, 0, 80)));
+    r.guard.relieve(twist({0.0, 0.0, 0.3}), v);
+    QCOMPARE(r.link.motions.size(), std::size_t(1));
+    const Eigen::Vector3d sent = r.link.motions.back().twist_world.head<3>();
+    QVERIFY(std::abs(sent.norm() - g.retreat_max_speed_m_s) < 1e-12);
+    QVERIFY(sent.normalized().isApprox(Eigen::Vector3d::UnitZ()));
+    const double in_cone = g.retreat_cone_half_angle_rad - 1e-3;
+    r.guard.relieve(twist(0.05 * Eigen::Vector3d(std::sin(in_cone), 0, std::cos(in_cone))), v);
+    QCOMPARE(r.guard.reliefCount(), 2);
+    const int stops_before = r.link.stops;
+    r.guard.relieve(twist({0.0, 0.0, -0.05}), v);                  // into the push
+    r.guard.relieve(twist({0.05, 0.0, 0.0}), v);                   // across it
+    r.guard.relieve(twist({0.0, 0.0, 0.05}, {0.0, 0.0, 0.1}), v);  // turning
+    r.guard.relieve(MotionCommand::jointVelocity(Vector6d::Constant(0.1)), v);
+    QCOMPARE(r.link.motions.size(), std::size_t(2));
+    QCOMPARE(r.link.stops, stops_before + 4);
+    QVERIFY(r.guard.stopped());
+  }
+  for (Trip kind : {Trip::Body, Trip::Hand, Trip::VisionLost, Trip::StaleState, Trip::LinkLost}) {
+    Rig r;
+    const SafetyVerdict& v = r.trip(kind);
+    QVERIFY(!v.relief_allowed);
+    r.guard.relieve(twist({0.0, 0.0, 0.05}), v);
+    QVERIFY(r.link.motions.empty());
+    QVERIFY(r.guard.stopped());
+  }
 }
 
 void TestSafetyGuard::retreatRefusedForLinkTripsAndUnknownDirection() {
