@@ -357,6 +357,14 @@ struct EngineSettings {
   /// the camera then sees the target at ≥ 0.45 m, beyond the Kinect's 0.4 m minimum.
   double tracking_standoff_m = 0.40;
   double approach_speed_m_s = 0.10;  ///< Final approach toward the human.
+  /// To-human's over-palm, within the handover zone about its goal (SafetySettings::
+  /// handover_zone_radius_m, where the separation monitor no longer counts the person's body
+  /// points and so no longer slows the robot): the held object can meet the person's torso or
+  /// forearm there, not only the palm. Stiff parts: 5 → 25 N in 20–30 ms at 0.10 m/s, and the
+  /// arm needs ~4 mm to stop from 0.10 m/s (population 2026, truth: pop-2026-22, -94, -146, the
+  /// held object against the chest or forearm, 27–36 N). At 0.05 m/s the stop takes ~1 mm
+  /// (ISO/TS 15066 §5.5.5: the speed bounds the transient contact force). Ours.
+  double over_palm_zone_speed_m_s = 0.05;
   /// Final approach's α (004 Eq. 2): reaches the 5 mm of 004 §VI-A within ~1 s even when the
   /// separation monitor scales the speed to a quarter.
   double approach_gain_1_s = 6.0;

@@ -385,6 +385,8 @@ Eigen::Isometry3d highWaypoint(const PhaseContext& ctx, const PhaseInputs&) {
 /// 9 N up), and the compliance drove the object back into the person once it was free.
 struct InAirReading {
   Eigen::Vector3d f_world = Eigen::Vector3d::Zero();
+  /// Over-palm ended on the object meeting the person: onto-palm must not push on into them.
+  bool met_person = false;
 };
 
 /// The object touches the person somewhere: the force over the reading in the air above the
@@ -398,7 +400,11 @@ class ObjectContact {
     const control::ZeroForcePrioritySettings& s = ctx.settings.zero_force;
     const double f_n = (in.f_ext_world.head<3>() - in_air.f_world).norm();
     above_s_ = f_n > s.contact_threshold_n ? above_s_ + in.dt_s : 0.0;
-    return above_s_ > s.contact_hold_s;
+    // Twice the threshold is a contact at once: the hold is there for the 7–8 N a fast move's
+    // start leaves on the wrist for ~10 ms, and this slow approach leaves less. Against the
+    // person's torso or forearm (stiff: 5 → 25 N in 20–30 ms at the approach speed) the 30 ms
+    // hold let SF_force's 25 N come first (pop-2026-22, -94, truth).
+    return above_s_ > s.contact_hold_s || f_n > 2.0 * s.contact_threshold_n;
   }
 
  private:
@@ -417,6 +423,7 @@ class OverPalmPhase : public ApproachPhase {
         in_air_(std::move(in_air)) {}
   void onStart(PhaseContext& ctx, const PhaseInputs& in) override {
     in_air_->f_world = in.f_ext_world.head<3>();
+    in_air_->met_person = false;
     contact_.reset();
     ApproachPhase::onStart(ctx, in);
   }
@@ -424,6 +431,7 @@ class OverPalmPhase : public ApproachPhase {
     PhaseResult result = ApproachPhase::onRunning(ctx, in, out);
     if (result.status == PhaseResult::Status::Running && contact_.update(ctx, in, *in_air_)) {
       out.motion = PhaseCommand::Motion::Hold;
+      in_air_->met_person = true;
       return PhaseResult::success();
     }
     return result;
@@ -437,7 +445,10 @@ class OverPalmPhase : public ApproachPhase {
 /// Lowers the object onto the palm until the palm bears it (the object's weight leaves the
 /// gripper) or the human already pulls on it: a guarded descent by at most onto_palm_depth_m
 /// (EngineSettings::onto_palm), the pull measured along the home tool axis, both against the
-/// reading in the air; or until the object meets the person anywhere else (ObjectContact).
+/// reading in the air; or until the object meets the person anywhere else (ObjectContact). When
+/// over-palm already ended on such a contact it ends at once: it used to start its own 30 ms
+/// watch and went on down meanwhile, into what the object already pressed on (pop-2026-146: a
+/// book against the person's hand, 24 → 28 N on the wrist before wait-take yielded).
 class OntoPalmPhase : public Phase {
  public:
   explicit OntoPalmPhase(std::shared_ptr<const InAirReading> in_air) : in_air_(std::move(in_air)) {}
@@ -459,7 +470,7 @@ class OntoPalmPhase : public Phase {
     out.max_speed_m_s = descent_.max_speed_m_s;
     out.near_human = true;
     out.expect_contact = true;
-    if (contact_.update(ctx, in, *in_air_)) {
+    if (in_air_->met_person || contact_.update(ctx, in, *in_air_)) {
       out.motion = PhaseCommand::Motion::Hold;
       return PhaseResult::success();
     }

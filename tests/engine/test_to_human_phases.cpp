@@ -293,6 +293,99 @@ class TestToHumanPhases : public QObject {
              qPrintable(QString::number(t)));
   }
 
+  /// Over-palm ended on the object meeting the person: onto-palm ends at its first cycle, still,
+  /// and wait-take's compliance takes over. Before, onto-palm started its own 30 ms watch and
+  /// went on down meanwhile, into what already pressed on the object (pop-2026-146, truth: the
+  /// wrist 24 → 28 N, 27.5 N on the person's hand).
+  void ontoPalmDoesNotPushOnWhereOverPalmMetThePerson() {
+    Fixture f;
+    f.board.holding = true;
+    f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
+    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    task::Phase& over = f.phase("over-palm");
+    over.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    over.onRunning(f.ctx, f.inputs(0.0), cmd);
+    f.f_world.x() -= 8.0;  // the object meets the person's hand
+    task::PhaseResult r;
+    for (int i = 1; i < 100; ++i) {
+      cmd = {};
+      r = over.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
+      if (r.status != task::PhaseResult::Status::Running)
+        break;
+    }
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Success));
+    task::Phase& onto = f.phase("onto-palm");
+    onto.onStart(f.ctx, f.inputs(0.0));
+    cmd = {};
+    r = onto.onRunning(f.ctx, f.inputs(0.0), cmd);
+    QCOMPARE(int(r.status), int(task::PhaseResult::Status::Success));
+    QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Hold));
+    // Over-palm that reached its goal without a contact leaves onto-palm its descent.
+    Fixture g;
+    g.board.holding = true;
+    g.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
+    g.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    g.phase("over-palm").onStart(g.ctx, g.inputs(0.0));
+    task::Phase& descent = g.phase("onto-palm");
+    descent.onStart(g.ctx, g.inputs(0.0));
+    cmd = {};
+    QCOMPARE(int(descent.onRunning(g.ctx, g.inputs(0.0), cmd).status),
+             int(task::PhaseResult::Status::Running));
+    QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Pose));
+  }
+
+  /// A push on the object of more than twice the contact threshold (12 N over the reading in
+  /// the air) ends over-palm in the cycle it is read, still: against the person's torso the
+  /// force rises 5 → 25 N within the 30 ms the threshold must be held (pop-2026-22: the tea tin
+  /// met the chest of a person holding the hand against it; SF_force tripped first, 35.7 N).
+  void aStrongContactStopsOverPalmAtOnce() {
+    Fixture f;
+    f.board.holding = true;
+    f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
+    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    task::Phase& over = f.phase("over-palm");
+    over.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    QCOMPARE(int(over.onRunning(f.ctx, f.inputs(0.0), cmd).status),
+             int(task::PhaseResult::Status::Running));
+    f.f_world.x() -= 12.0;
+    cmd = {};
+    QCOMPARE(int(over.onRunning(f.ctx, f.inputs(0.004), cmd).status),
+             int(task::PhaseResult::Status::Success));
+    QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Hold));
+  }
+
+  /// Within the handover zone about its goal over-palm goes at the contact speed (0.05 m/s),
+  /// farther at the approach speed: there the separation monitor no longer slows it for the
+  /// person's body, and at 0.10 m/s the held object met the chest or forearm of a person whose
+  /// hand was held against the body with 27–36 N (pop-2026-22, -94, -146, truth).
+  void overPalmSlowsWhereTheObjectCanMeetThePerson() {
+    Fixture f;
+    f.board.holding = true;
+    f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
+    f.target.seen = true;
+    task::Phase& over = f.phase("over-palm");
+    over.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    over.onRunning(f.ctx, f.inputs(0.0), cmd);
+    const Eigen::Vector3d p_goal = cmd.T_world_goal.translation();
+    const double zone_m = f.settings.safety.handover_zone_radius_m;
+    for (const double back_m : {0.5 * zone_m, zone_m + 0.15}) {
+      f.arm.T_world_tcp.translation() = p_goal - Eigen::Vector3d(back_m, 0.0, 0.0);
+      over.onStart(f.ctx, f.inputs(0.0));
+      cmd = {};
+      QCOMPARE(int(over.onRunning(f.ctx, f.inputs(0.004), cmd).status),
+               int(task::PhaseResult::Status::Running));
+      QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Pose));
+      const double want =
+          back_m < zone_m ? f.settings.over_palm_zone_speed_m_s : f.settings.approach_speed_m_s;
+      QVERIFY2(std::abs(cmd.max_speed_m_s - want) < 1e-12,
+               qPrintable(QString("%1 m back: %2 m/s").arg(back_m).arg(cmd.max_speed_m_s)));
+    }
+    QVERIFY(f.settings.over_palm_zone_speed_m_s < f.settings.approach_speed_m_s);
+  }
+
   /// The hand that pointed at the cube (the pointing scenario's, 0.2 m from it) holds the pick
   /// still at the view; so does the hand then held out over the cube (0.22 m above it: in the
   /// lift's way). Once the hand is away for 0.5 s the pick goes on.
