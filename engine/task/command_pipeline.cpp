@@ -80,6 +80,13 @@ Twist CommandPipeline::wantedTwist(const PhaseCommand& cmd, const control::ArmDa
   if (cmd.motion == PhaseCommand::Motion::Pose) {
     control::ServoSettings servo = settings_.servo;
     servo.max_linear_speed_m_s = std::min(servo.max_linear_speed_m_s, cmd.max_speed_m_s);
+    // The phase's cap on the speed as sent (PhaseCommand::max_sent_speed_m_s) is after the
+    // safety scale, which the guard applies later: divided by the scale of the last cycle here
+    // (the servo's own state then never runs faster than what is sent, so nothing speeds up
+    // when the cap ends).
+    if (cmd.max_sent_speed_m_s && applied_scale_ > 0.0)
+      servo.max_linear_speed_m_s =
+          std::min(servo.max_linear_speed_m_s, *cmd.max_sent_speed_m_s / applied_scale_);
     if (cmd.gain_1_s)
       servo.gain_1_s = *cmd.gain_1_s;
     return control::poseErrorTwist(arm.T_world_tcp, cmd.T_world_goal, servo, 1.0);

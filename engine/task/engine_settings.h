@@ -363,7 +363,10 @@ struct EngineSettings {
   /// forearm there, not only the palm. Stiff parts: 5 → 25 N in 20–30 ms at 0.10 m/s, and the
   /// arm needs ~4 mm to stop from 0.10 m/s (population 2026, truth: pop-2026-22, -94, -146, the
   /// held object against the chest or forearm, 27–36 N). At 0.05 m/s the stop takes ~1 mm
-  /// (ISO/TS 15066 §5.5.5: the speed bounds the transient contact force). Ours.
+  /// (ISO/TS 15066 §5.5.5: the speed bounds the transient contact force). Ours. A cap on the
+  /// speed as sent (PhaseCommand::max_sent_speed_m_s), not multiplied by the separation scale:
+  /// that already slows most over-palm approaches to 0.025–0.05 m/s near the body, and both
+  /// together timed them out (pop-2026-65, -159: 9.5 s → over 15 s).
   double over_palm_zone_speed_m_s = 0.05;
   /// Final approach's α (004 Eq. 2): reaches the 5 mm of 004 §VI-A within ~1 s even when the
   /// separation monitor scales the speed to a quarter.

@@ -96,6 +96,10 @@ struct PhaseCommand {
   Eigen::Isometry3d T_world_goal = Eigen::Isometry3d::Identity();
   Vector6d q_goal = Vector6d::Zero();
   double max_speed_m_s = 0.25;  ///< For Pose and Joints: the tcp's linear speed cap.
+  /// A cap on the tcp's linear speed as it is sent, after the safety supervisor's speed scale
+  /// (max_speed_m_s is scaled by it): where the phase wants no faster than this whatever the
+  /// separation allows, without the two slowings multiplying.
+  std::optional<double> max_sent_speed_m_s;
   /// For Pose and Joints: the proportional gain α of 004 Eq. 2 if not the servo's default (the
   /// final approach wants a stiffer one so it does not creep the last millimetres).
   std::optional<double> gain_1_s;

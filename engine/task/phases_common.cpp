@@ -319,7 +319,7 @@ PhaseResult ApproachPhase::closeIn(PhaseContext& ctx, const PhaseInputs& in,
   out.T_world_goal = goal;
   out.max_speed_m_s = ctx.settings.approach_speed_m_s;
   if (to_palm_ && distance < ctx.settings.safety.handover_zone_radius_m)
-    out.max_speed_m_s = std::min(out.max_speed_m_s, ctx.settings.over_palm_zone_speed_m_s);
+    out.max_sent_speed_m_s = ctx.settings.over_palm_zone_speed_m_s;
   out.gain_1_s = ctx.settings.approach_gain_1_s;
   out.about_to_close = !to_palm_ && distance < ctx.settings.approach_phase.guard_close_within_m;
   if (to_palm_)

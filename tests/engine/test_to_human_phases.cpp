@@ -356,10 +356,10 @@ class TestToHumanPhases : public QObject {
     QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Hold));
   }
 
-  /// Within the handover zone about its goal over-palm goes at the contact speed (0.05 m/s),
-  /// farther at the approach speed: there the separation monitor no longer slows it for the
-  /// person's body, and at 0.10 m/s the held object met the chest or forearm of a person whose
-  /// hand was held against the body with 27–36 N (pop-2026-22, -94, -146, truth).
+  /// Within the handover zone about its goal over-palm goes no faster than the contact speed
+  /// (0.05 m/s, as sent), farther at the approach speed: there the separation monitor no longer
+  /// slows it for the person's body, and at 0.10 m/s the held object met the chest or forearm of a
+  /// person whose hand was held against the body with 27–36 N (pop-2026-22, -94, -146, truth).
   void overPalmSlowsWhereTheObjectCanMeetThePerson() {
     Fixture f;
     f.board.holding = true;
@@ -378,10 +378,15 @@ class TestToHumanPhases : public QObject {
       QCOMPARE(int(over.onRunning(f.ctx, f.inputs(0.004), cmd).status),
                int(task::PhaseResult::Status::Running));
       QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Pose));
-      const double want =
-          back_m < zone_m ? f.settings.over_palm_zone_speed_m_s : f.settings.approach_speed_m_s;
-      QVERIFY2(std::abs(cmd.max_speed_m_s - want) < 1e-12,
-               qPrintable(QString("%1 m back: %2 m/s").arg(back_m).arg(cmd.max_speed_m_s)));
+      // The approach speed, which the separation monitor scales; in the zone a cap on the speed
+      // as sent, after that scale, so the two slowings do not multiply.
+      QVERIFY(std::abs(cmd.max_speed_m_s - f.settings.approach_speed_m_s) < 1e-12);
+      if (back_m < zone_m)
+        QVERIFY2(cmd.max_sent_speed_m_s && std::abs(*cmd.max_sent_speed_m_s -
+                                                    f.settings.over_palm_zone_speed_m_s) < 1e-12,
+                 qPrintable(QString("%1 m back").arg(back_m)));
+      else
+        QVERIFY(!cmd.max_sent_speed_m_s);
     }
     QVERIFY(f.settings.over_palm_zone_speed_m_s < f.settings.approach_speed_m_s);
   }
