@@ -167,8 +167,9 @@ bool standsClear(const Eigen::Vector2d& xy) {
 // The robot's workspace keep-out: SF_body stops the robot for a body point this close to its
 // base's vertical axis (the engine's setting; the experimenter knows both sides).
 const double kWorkspaceKeepOutM = safety::SafetySettings{}.body_limit_from_base_m;
-/// How far a standing person leans the shoulders forward at most (from the hips).
-constexpr double kMaxLeanM = 0.45;
+/// How far a standing person leans the shoulders forward at most (from the hips): the scenario
+/// loader's limit for lean.lean_m.
+constexpr double kMaxLeanM = 0.40;
 
 /// The leaned torso's (human::kTorsoHalfDepth_m box) nearest point to the robot base's
 /// vertical axis, in the floor plane.
@@ -505,7 +506,7 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
       // (SafetySettings::body_limit_from_base_m), by 3-10 cm, however far away the person
       // stands. A fixed 0.25-0.35 m lean left a person standing at 1.2 m and more outside it
       // (population 2026: 8 of 18 leaning-in draws expected safety_body from a torso 0.72 m
-      // and more from the axis). A person too far to lean that far is drawn again.
+      // and more from the axis). A person too far to do it within kMaxLeanM is drawn again.
       const double at_s = rounded(d.uniform(3.0, 5.0), 1);
       const double inside_m = d.uniform(0.03, 0.10);
       const double ramp_s = rounded(d.uniform(1.0, 2.0), 2);
