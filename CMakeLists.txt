@@ -36,8 +36,9 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl opengl)
 pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
 
 # Where shipped data lives; tools and tests find resources through this unless HANDOVER_RESOURCES is set.
+# Defined only on the two files that read it: a global absolute-path define would make every
+# object's command line differ between checkouts, so ccache could not share them.
 set(HANDOVER_RESOURCE_DIR ${CMAKE_SOURCE_DIR}/resources)
-add_compile_definitions(HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
 
 # Third-party headers are not ours to fix: keep their warnings out of -Werror.
 foreach(dep_target PkgConfig::BULLET PkgConfig::EGL)

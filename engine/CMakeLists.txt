@@ -13,6 +13,8 @@ add_library(handover_engine
   robot/spatial.h
 )
 target_include_directories(handover_engine PUBLIC ${CMAKE_SOURCE_DIR})
+set_property(SOURCE resources.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
 target_link_libraries(handover_engine PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
   opencv_imgcodecs opencv_features2d opencv_calib3d opencv_objdetect opencv_ml)
 add_subdirectory(vision)

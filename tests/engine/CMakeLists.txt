@@ -3,6 +3,7 @@
 # through the vision pipeline (those that pass there today; docs/engine.md lists the others).
 handover_add_test(test_engine_core SOURCES test_engine_core.cpp
   LIBS handover_episode LABELS quick)
+target_compile_definitions(test_engine_core PRIVATE HANDOVER_RESOURCE_DIR="${HANDOVER_RESOURCE_DIR}")
 handover_add_test(test_zero_force_loop SOURCES test_zero_force_loop.cpp
   LIBS handover_episode LABELS quick)
 handover_add_test(test_speed_scale_rise SOURCES test_speed_scale_rise.cpp
