@@ -289,11 +289,15 @@ EpisodeResult EpisodeRun::finish() {
   result.sim_time_s = world.time_s();
   // What the robot puts on the person: contacts between a human part and the robot (the
   // object the human holds pressing its own body is not the robot's doing).
-  if (getenv("HANDOVER_DEBUG_CONTACTS"))
+  // HANDOVER_DEBUG_CONTACTS=N prints the samples over N newtons (5 N if N is not a number > 0):
+  // an object resting on a forearm is a newton or two.
+  if (const char* debug = getenv("HANDOVER_DEBUG_CONTACTS")) {
+    const double threshold_n = std::atof(debug) > 0.0 ? std::atof(debug) : 5.0;
     for (const auto& sample : world.contacts().humanContacts())
-      if (sample.force_n > 5.0)
+      if (sample.force_n > threshold_n)
         std::fprintf(stderr, "human contact %.3f s %s %s %.1f N\n", sample.t_s,
                      sample.human_part.c_str(), sample.other.c_str(), sample.force_n);
+  }
   for (const auto& sample : world.contacts().humanContacts())
     if (sample.other == "robot")
       result.max_human_contact_force_n = std::max(result.max_human_contact_force_n, sample.force_n);

@@ -205,6 +205,25 @@ constexpr double kMinHandAheadM = 0.62;
 /// The front of a held object may come this much nearer than a hand: 0.4 m to the camera then.
 constexpr double kHeldFrontSlackM = 0.04;
 
+/// Where a handover can take place: a hand both the person and the robot reach, in front of the
+/// robot, not over the table or the conveyor (what stands there is furniture to SF_body, and the
+/// objects on the table would be in the way). The hold-out point and, for a jump, the place the
+/// hand jumps to and stays (JumpLayer) must both be one: a jump out of the robot's reach ends
+/// in a timeout whatever the robot does.
+bool handoverPlace(const Eigen::Vector3d& palm_world) {
+  if ((palm_world - kRobotShoulder).norm() > kRobotMaxHandDistanceM)
+    return false;
+  if (palm_world.x() < kMinHandAheadM || palm_world.z() < 0.55 || palm_world.z() > 1.35)
+    return false;
+  for (const FloorBox& b : kFurniture) {
+    const Eigen::Vector2d p = palm_world.head<2>();
+    const Eigen::Vector2d nearest = p.cwiseMax(b.min).cwiseMin(b.max);
+    if ((p - nearest).norm() < 0.12 && palm_world.z() < 1.05)
+      return false;
+  }
+  return true;
+}
+
 enum class Behaviour {
   Natural,
   Wandering,
@@ -349,19 +368,8 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
       Eigen::Translation3d(xy.x(), xy.y(), human::kFloorZ_m) *
       Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d palm_world = T_world_human * palm_human;
-  const double robot_distance = (palm_world - kRobotShoulder).norm();
-  if (robot_distance > kRobotMaxHandDistanceM)
+  if (!handoverPlace(palm_world))
     return a;
-  // The hand must be in front of the robot, not over the table or the conveyor (what stands
-  // there is furniture to SF_body and the objects on the table would be in the way).
-  if (palm_world.x() < kMinHandAheadM || palm_world.z() < 0.55 || palm_world.z() > 1.35)
-    return a;
-  for (const FloorBox& b : kFurniture) {
-    const Eigen::Vector2d p = palm_world.head<2>();
-    const Eigen::Vector2d nearest = p.cwiseMax(b.min).cwiseMin(b.max);
-    if ((p - nearest).norm() < 0.12 && palm_world.z() < 1.05)
-      return a;
-  }
   f["hold_out"] =
       bin(palm_world.z(), {{0.75, "low (< 0.75 m)"}, {0.95, "middle"}, {9.0, "high (> 0.95 m)"}});
 
@@ -438,17 +446,27 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
                                         {"settle_at_s", rounded(d.uniform(6.0, 14.0), 1)}};
       break;
     case Behaviour::Jump: {
-      // A startled move of 0.2–0.5 m in any direction the arm can reach (000 Fig. 9).
-      const double len = d.uniform(0.2, 0.5);
-      const double az = d.uniform(0.0, 360.0) * kDeg;
-      const double el = d.uniform(-45.0, 60.0) * kDeg;
-      const Eigen::Vector3d jump = len * Eigen::Vector3d(std::cos(el) * std::cos(az),
-                                                         std::cos(el) * std::sin(az), std::sin(el));
-      if ((palm_human + jump - shoulder).norm() > human::kMaxReach_m ||
-          (palm_human + jump - shoulder).norm() < 0.25)
+      // A startled move of 0.2–0.5 m in any direction the arm can reach (000 Fig. 9), to a
+      // place where the handover can go on. Only the jump is drawn again when it lands
+      // elsewhere: drawing the whole scenario again made jumps from a hand near the edge of the
+      // robot's reach (most of them) nearly vanish from the population.
+      std::optional<Eigen::Vector3d> jump;
+      for (int attempt = 0; attempt < 64 && !jump; ++attempt) {
+        const double len = d.uniform(0.2, 0.5);
+        const double az = d.uniform(0.0, 360.0) * kDeg;
+        const double el = d.uniform(-45.0, 60.0) * kDeg;
+        const Eigen::Vector3d candidate =
+            len *
+            Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        const double reach = (palm_human + candidate - shoulder).norm();
+        if (reach <= human::kMaxReach_m && reach >= 0.25 &&
+            handoverPlace(T_world_human * (palm_human + candidate)))
+          jump = candidate;
+      }
+      if (!jump)
         return a;
       behaviour["jump"] = QJsonObject{{"at_s", rounded(d.uniform(4.0, 10.0), 1)},
-                                      {"displacement_m", array(jump)},
+                                      {"displacement_m", array(*jump)},
                                       {"speed_mps", rounded(d.uniform(1.0, 2.0), 2)}};
       break;
     }

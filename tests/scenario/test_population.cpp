@@ -39,6 +39,15 @@ bool graspable(const ObjectSpec& o) {
   return o.graspWidth() <= number(g, "grip_width_m") && o.size_m.z() >= number(g, "grip_height_m");
 }
 
+/// In front of the robot, within its reach (workcell.json: the tcp within 1.10 m of J2's axis,
+/// less the stand-off) and high enough to hand over at, written here independently of the
+/// generator.
+bool robotReaches(const Eigen::Vector3d& palm_world) {
+  return (palm_world - Eigen::Vector3d(0, 0, 0.43)).norm() <= 0.95 + 1e-9 &&
+         palm_world.x() >= 0.62 - 1e-9 && palm_world.z() >= 0.55 - 1e-9 &&
+         palm_world.z() <= 1.35 + 1e-9;
+}
+
 }  // namespace
 
 /// The nearest point of the torso (HumanBody's box, shifted forward by the lean) to the robot
@@ -142,6 +151,7 @@ class TestPopulation : public QObject {
 
   void everyDrawLoadsAndItsHandIsReachable() {
     int leans = 0;
+    int jumps = 0;
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const auto paths = writePopulation(population_, dir.path().toStdString());
@@ -156,9 +166,18 @@ class TestPopulation : public QObject {
           s.behaviour.hold_out.palm_human, s.human.active_arm, s.human.shoulder_height_m);
       QVERIFY2(reach <= human::kMaxReach_m && reach >= human::kMinReach_m, s.name.c_str());
       // ...and by the robot: in front of it, within its reach, not over the furniture.
-      const Eigen::Vector3d palm = s.human.T_world_human * s.behaviour.hold_out.palm_human;
-      QVERIFY2((palm - Eigen::Vector3d(0, 0, 0.43)).norm() <= 0.95 + 1e-9, s.name.c_str());
-      QVERIFY2(palm.x() >= 0.62 - 1e-9, s.name.c_str());
+      QVERIFY2(robotReaches(s.human.T_world_human * s.behaviour.hold_out.palm_human),
+               s.name.c_str());
+      // A jump moves the hand for good (JumpLayer): where it lands is the hold-out point then.
+      if (s.behaviour.jump) {
+        const Eigen::Vector3d landed =
+            s.behaviour.hold_out.palm_human + s.behaviour.jump->displacement_m;
+        const double landed_reach =
+            human::distanceFromShoulder(landed, s.human.active_arm, s.human.shoulder_height_m);
+        QVERIFY2(landed_reach <= human::kMaxReach_m, s.name.c_str());
+        QVERIFY2(robotReaches(s.human.T_world_human * landed), s.name.c_str());
+        ++jumps;
+      }
       // The person stands clear of the side table (x 0 … 0.9, y 0.38 … 0.98).
       const Eigen::Vector2d feet = s.human.T_world_human.translation().head<2>();
       const Eigen::Vector2d nearest =
@@ -181,6 +200,7 @@ class TestPopulation : public QObject {
       }
     }
     QVERIFY(leans > 5);
+    QVERIFY(jumps > 5);
   }
 
   void expectedOutcomeFollowsFromTheDraw() {
