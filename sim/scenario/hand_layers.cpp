@@ -72,6 +72,13 @@ void ReceiveLayer::update(HumanStep& step) {
   }
   const double ramp = std::clamp((step.t_s - pull_s) / p_.pull_ramp_s, 0.0, 1.0);
   step.intent.pull_force_human = p_.pull_peak_n * ramp * p_.pull_direction;
+  // A person pulling does not pull the hand back to where it was held out: as far as the object
+  // gives (at most the take-back), the hand's goal goes with it along the pull. Held at the
+  // hold-out point, the arm's stiffness took up its own pull as the compliant robot yielded —
+  // pop-2026-250, a 17.5 N pull: the palm 3.6 cm in, 11 N of it spent against the hand's own
+  // goal, the wrist read 3 N for 20 s and the robot never let go.
+  const double drawn_m = (s.palm_position_human - step.palm_goal_human).dot(p_.pull_direction);
+  step.palm_goal_human += std::clamp(drawn_m, 0.0, p_.take_back_m) * p_.pull_direction;
   step.intent.activity = "pulling";
 }
 

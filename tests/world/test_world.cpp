@@ -5,6 +5,7 @@
 #include <QTest>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
+#include <optional>
 
 #include "sim/render/textures.h"
 #include "sim/scenario/human_geometry.h"
@@ -72,6 +73,7 @@ class TestWorld : public QObject {
   void groundTruthSaysWhoTouchesWhom();
   void aCameraFollowingTheHandWatchesIt();
   void bigObjectsStayInTheGiversHand();
+  void aReceiverKeepsPullingAsTheRobotYields();
 };
 
 void TestWorld::pushingThePalmReadsTheForce() {
@@ -506,6 +508,61 @@ void TestWorld::bigObjectsStayInTheGiversHand() {
                qPrintable(QString("%1: %2 m from the palm").arg(object).arg(farthest_m)));
     }
   }
+}
+
+void TestWorld::aReceiverKeepsPullingAsTheRobotYields() {
+  // The scripted robot lays the object on the natural receiver's palm and waits; once the hand
+  // holds it and pulls, the robot keeps its grip and yields along the force as the engine's
+  // wait-take does (an admittance: (|f| − 1.5 N) / 450 N·s/m, its damping). The person must still
+  // pull with most of the pull: held to the hold-out point, the arm's own stiffness took it up
+  // as the object gave (pop-2026-250: a 17.5 N pull, 3 N read, never let go).
+  const Scenario s = loadScenario("natural-receiver");
+  SimWorld world(s);
+  ScriptedRobot robot(world);
+  // The wrist's force on the sensor, in the world; tared in the air over the palm as the
+  // engine's in-air reading is: what the person adds is the difference.
+  const auto forceWorld = [&] {
+    return Eigen::Vector3d(world.arm().T_world_sensor().linear() *
+                           world.arm().wristWrench().head<3>());
+  };
+  std::optional<Eigen::Vector3d> in_air;
+  while (world.time_s() < 40.0 && world.humanIntent().activity != "pulling") {
+    if (!in_air && robot.stage() == "onto-palm")
+      in_air = forceWorld();
+    if (robot.stage() == "wait-take" && world.human().held() == &world.taskObject()) {
+      world.arm().protectiveStop();  // keep the grip: the script would let go here
+    } else {
+      robot.update();
+    }
+    world.step();
+  }
+  QCOMPARE(QString::fromStdString(std::string(world.humanIntent().activity)),
+           QStringLiteral("pulling"));
+  QVERIFY(world.human().held() == &world.taskObject());
+  QVERIFY(in_air.has_value());
+  // The pull ramps up over its pull_ramp_s first.
+  const Eigen::Vector3d toward_person =
+      world.human().T_world_human().linear() * s.behaviour.receive->pull_direction;
+  const Eigen::Vector3d p_start = world.arm().T_world_tcp().translation();
+  world.stepFor(s.behaviour.receive->pull_ramp_s);
+  double felt_n = 0.0;
+  for (int i = 0; i < static_cast<int>(3.0 / world.dt_s()); ++i) {
+    const Eigen::Vector3d f_person = forceWorld() - *in_air;
+    Twist twist = Twist::Zero();
+    if (f_person.norm() > 1.5)
+      twist.head<3>() = f_person.normalized() * (f_person.norm() - 1.5) / 450.0;
+    world.arm().commandTcpTwist(twist);
+    world.step();
+    felt_n = f_person.dot(toward_person);
+  }
+  const double yielded_m = (world.arm().T_world_tcp().translation() - p_start).dot(toward_person);
+  qInfo("yielded %.3f m toward the person, the wrist reads a %.1f N pull of %.1f N", yielded_m,
+        felt_n, s.behaviour.receive->pull_peak_n);
+  QVERIFY2(yielded_m > 0.02, "the robot gave way to the pull");
+  // Beyond the 5 N at which the engine lets go (000 §3E's desired force, release_pull_n) —
+  // it read 3.2 N here. Not the whole 15 N: past ~7 N the object slides in the robot's 20 N
+  // grip, and the soft grip of the hand gives a little.
+  QVERIFY2(felt_n > 5.0, "the person still pulls after the robot gave way");
 }
 
 QTEST_GUILESS_MAIN(TestWorld)
