@@ -107,6 +107,10 @@ struct EpisodeRun::Parts {
   int steps_per_cycle = 1;
   double end_s = 0.0;
   std::string last_phase;
+  /// HANDOVER_DEBUG_HUMAN=1: what the simulated person does, at each change, on stderr.
+  bool debug_human = std::getenv("HANDOVER_DEBUG_HUMAN") != nullptr;
+  std::string last_activity;
+  bool last_holds = false;
   double held_object_force_n = 0.0;
   bool cancel_sent = false;
   bool started = false;
@@ -248,6 +252,15 @@ bool EpisodeRun::step() {
     }
   }
   p.last_phase = phase;
+  if (p.debug_human) {
+    const std::string activity(world.humanIntent().activity);
+    const bool holds = world.human().held() != nullptr;
+    if (activity != p.last_activity || holds != p.last_holds)
+      std::fprintf(stderr, "human %.3f s %s%s (closure %.2f)\n", world.time_s(), activity.c_str(),
+                   holds ? ", holds the object" : "", world.human().closure());
+    p.last_activity = activity;
+    p.last_holds = holds;
+  }
   // The robot also pushes on the person through what it grips (not when the person knocks
   // the object it holds against itself).
   const bool robot_grips = world.arm().gripperForce() > 2.0 &&

@@ -53,6 +53,25 @@ struct FindSettings {
   double relook_move_m = 0.05;
 };
 
+/// lookingDownAt: find-hand and track-hand look down at a receiver's hand held below what the
+/// level camera sees. The tcp tracks from no lower than
+/// WorkcellGeometry::lowest_track_tcp_z_m (0.76 m) with the camera 8 cm above it; a palm held at
+/// 0.55–0.60 m, 0.4–0.5 m ahead, lay 25–30° below the optical axis, outside the Kinect's 24.6°
+/// half view (240 px at 525 px focal length): find-hand timed out on every such hand
+/// (population 2026: 6 not_found of 6). From-human keeps the level view: find-object judges
+/// 000 Eq. 4's sizes from it, and track-object pitched down fixed two low held objects that
+/// left the image (pop-2026-232, 321) but broke two approaches (1, 341).
+struct LookDownSettings {
+  /// The hand at most this far below the optical axis (ours): 10° inside the half view, room
+  /// for the palm around the hand's centre and the body tracker's noise.
+  double within_rad = 15.0 * std::numbers::pi / 180.0;
+  /// The pitch at most (ours): the wrist's range at the tracking height, and the held object
+  /// kept from tipping far.
+  double max_pitch_rad = 30.0 * std::numbers::pi / 180.0;
+  /// A view already taken is aimed again once the pitch it wants differs by more than this.
+  double reaim_rad = 3.0 * std::numbers::pi / 180.0;
+};
+
 /// TrackPhase: centred on the target before the approach (000 §3C: only once the hand "doesn't
 /// move anymore" and the robot tracks it).
 struct TrackSettings {
@@ -176,8 +195,8 @@ struct WaitTakeSettings {
   /// The admittance's damping times this (ours): follow the taking hand only slowly, it must
   /// feel the object.
   double damping_factor = 3.0;
-  /// Neither pull nor tap counts before this long on the palm (ours): the palm taking the
-  /// object's weight is itself a rise of the upward force.
+  /// No tap counts before this long on the palm (ours): the palm taking the object's weight is
+  /// itself a rise of the upward force. A pull (along the home tool axis) counts at once.
   double settle_s = 0.5;
   /// Or the person has drawn the object this far toward themselves (along the home tool axis,
   /// since wait-take began) and still pulls with at least drawn_min_pull_n (ours): a weak pull
@@ -307,6 +326,7 @@ struct EngineSettings {
   PhaseTimeouts timeouts;
   // The phases' own thresholds, tolerances and times (engine/task/phases_*.cpp).
   FindSettings find;
+  LookDownSettings look_down;
   TrackSettings track;
   ApproachPhaseSettings approach_phase;
   ClosePhaseSettings close_phase;

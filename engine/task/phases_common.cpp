@@ -45,6 +45,25 @@ Eigen::Vector3d upToTrackingHeight(const PhaseContext& ctx, const Eigen::Vector3
   return Eigen::Vector3d(0, 0, std::max(0.0, ctx.workcell.lowest_track_tcp_z_m - p_world_tcp.z()));
 }
 
+Eigen::Matrix3d lookingDownAt(const PhaseContext& ctx, const Eigen::Vector3d& p_world_tcp,
+                              const Eigen::Vector3d& p_world_target) {
+  const Eigen::Matrix3d& R = ctx.board.T_world_home.linear();
+  Eigen::Vector3d ahead = R.col(2);  // the level view's direction
+  ahead.z() = 0.0;
+  if (ahead.norm() < 1e-6)
+    return R;
+  ahead.normalize();
+  const Eigen::Isometry3d T_tcp_camera =
+      ctx.model.T_flange_tcp.inverse() * ctx.model.T_flange_camera;
+  const Eigen::Vector3d d = p_world_target - (p_world_tcp + R * T_tcp_camera.translation());
+  const double forward_m = d.dot(ahead);
+  if (!(forward_m > 0.0))
+    return R;
+  const LookDownSettings& s = ctx.settings.look_down;
+  return pitchedDown(
+      R, std::clamp(std::atan2(-d.z(), forward_m) - s.within_rad, 0.0, s.max_pitch_rad));
+}
+
 void FindTargetPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   T_world_view_ = view_(ctx, in);
   // Looking again for a target seen before: not finding it means vision lost it (004 §VI-A).
@@ -75,8 +94,15 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
     if (relook_offset_)
       p += relook_offset_(ctx, in);
     p += upToTrackingHeight(ctx, p);
-    if ((p - T_world_view_.translation()).norm() > ctx.settings.find.relook_move_m)
-      T_world_view_ = makePose(R, p);
+    // An open hand held low is looked down at (the receiver's; a held object is found from the
+    // level view its grasp is judged from).
+    const Eigen::Matrix3d R_view = goal_ == perception::Goal::LoadFreeHand
+                                       ? lookingDownAt(ctx, p, *in.target->p_world_skeleton_hand)
+                                       : R;
+    const Eigen::AngleAxisd turn(R_view * T_world_view_.linear().transpose());
+    if ((p - T_world_view_.translation()).norm() > ctx.settings.find.relook_move_m ||
+        turn.angle() > ctx.settings.look_down.reaim_rad)
+      T_world_view_ = makePose(R_view, p);
   }
   out.motion = PhaseCommand::Motion::Pose;
   out.T_world_goal = T_world_view_;
@@ -187,9 +213,21 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
     last_stamp_s_ = target.stamp_s;
     stability_.update(target.stamp_s, target.p_world);
   }
-  // Where the target sits in the camera when the tcp is at its goal (tool at home orientation).
+  // Where the target sits in the camera when the tcp is at its goal: the tool at home
+  // orientation, pitched down at a receiver's open hand held below what the level camera sees
+  // (LookDownSettings). The goal's offset is across the tool axis; along it the servo keeps the
+  // tracking distance. A held object is tracked level: its approach goes in from the tracking
+  // pose, and from a pitched one it ran into the object it was to grasp (pop-2026-341: 29.9 N
+  // on the wrist; 2 draws fixed, 2 broken).
   const control::ArmModel& model = ctx.model;
-  const Eigen::Matrix3d& R_world_tool = ctx.board.T_world_home.linear();
+  const Eigen::Vector3d p_world_tcp_tracking =
+      target.p_world + offset_(ctx, in) -
+      ctx.board.T_world_home.linear().col(2) *
+          (ctx.settings.tracking_standoff_m + ctx.gripper.grasp_depth_m);
+  const Eigen::Matrix3d R_world_tool =
+      goal_ == perception::Goal::LoadFreeHand
+          ? lookingDownAt(ctx, p_world_tcp_tracking, target.p_world)
+          : ctx.board.T_world_home.linear();
   const Eigen::Isometry3d T_camera_tcp = model.T_flange_camera.inverse() * model.T_flange_tcp;
   control::ApproachSettings approach = ctx.settings.approach;
   approach.p_camera_at_grasp = T_camera_tcp * (R_world_tool.transpose() * -offset_(ctx, in));

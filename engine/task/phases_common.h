@@ -33,6 +33,14 @@ Eigen::Isometry3d raisedHome(const PhaseContext& ctx, const PhaseInputs& in);
 /// it to its goal, so the camera looks at a low hand from above its level.
 Eigen::Vector3d upToTrackingHeight(const PhaseContext& ctx, const Eigen::Vector3d& p_world_tcp);
 
+/// The tool's home orientation pitched down, about the level axis across the view, just enough
+/// that the camera of a tcp at `p_world_tcp` sees `p_world_target` at most
+/// LookDownSettings::within_rad below its optical axis (and by at most max_pitch_rad). A hand
+/// held lower than the tcp can track from (upToTrackingHeight) is looked down at, not past;
+/// any target a level camera sees well leaves the tool level.
+Eigen::Matrix3d lookingDownAt(const PhaseContext& ctx, const Eigen::Vector3d& p_world_tcp,
+                              const Eigen::Vector3d& p_world_target);
+
 /// Waits, at a view pose, until perception reports the target (and its graspability).
 class FindTargetPhase : public Phase {
  public:

@@ -519,11 +519,16 @@ class WaitTakePhase : public Phase {
     // 002's tap, only if enabled: an open palm bearing the object also raises the upward force,
     // and letting go then drops the object of a receiver who never closes the hand.
     const bool tapped = tap_.update(in.now_s, f) && release_on_tap_;
+    // A pull lets go at once: it is along the home tool axis, toward the person, where the palm
+    // bearing the object does not push. Held back for the settle, a strong pull that began
+    // while the object came over the palm reached SF_force's 25 N on the wrist first
+    // (pop-2026-210: a 32 N pull, 21 N when the settle ended).
+    if (pulled)
+      return PhaseResult::success();
     // The palm taking the object's weight is itself a rise of the upward force: the tap (002)
     // counts only once the robot has rested on the palm for a moment.
     if (in.in_phase_s < ctx.settings.wait_take.settle_s) {
       tap_.reset();
-      pull_.reset();
       return PhaseResult::running();
     }
     // Drawn toward the person while they still pull: taken, however weak the pull.
@@ -532,7 +537,7 @@ class WaitTakePhase : public Phase {
     const bool drawn = (in.arm->T_world_tcp.translation() - p_world_start_).dot(toward_person) >=
                            s.drawn_release_m &&
                        (f - in_air_->f_world).dot(toward_person) >= s.drawn_min_pull_n;
-    return pulled || tapped || drawn ? PhaseResult::success() : PhaseResult::running();
+    return tapped || drawn ? PhaseResult::success() : PhaseResult::running();
   }
 
  private:

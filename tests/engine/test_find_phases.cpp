@@ -17,6 +17,7 @@
 #include "engine/control/arm_model.h"
 #include "engine/control/gripper_model.h"
 #include "engine/control/wrist_force.h"
+#include "engine/robot/camera_intrinsics.h"
 #include "engine/task/phases.h"
 #include "engine/task/workcell.h"
 
@@ -161,6 +162,87 @@ class TestFindPhases : public QObject {
       QVERIFY(find.onRunning(f.ctx, f.inputs(t), cmd).status == task::PhaseResult::Status::Running);
     }
     QCOMPARE(QString(find.timeoutFailure()), failure);
+  }
+
+  /// A receiver's palm held low (0.55–0.60 m, the population's lowest) is in the image from the
+  /// view find-hand takes: the tool pitched down at it. Level, from the lowest tracking height
+  /// with the camera 8 cm above the tcp, it lay 25–30° below the optical axis, outside the
+  /// Kinect's 24.6° half view, and find-hand timed out (population 2026: 6 of 6 such hands).
+  /// A hand the level view sees keeps the tool level.
+  void toHumanLooksDownAtAHandHeldLow_data() {
+    QTest::addColumn<Eigen::Vector3d>("hand");
+    QTest::addColumn<bool>("level");
+    QTest::newRow("0.55 m, near") << Eigen::Vector3d(0.70, 0.10, 0.55) << false;
+    QTest::newRow("0.56 m, far and aside") << Eigen::Vector3d(0.86, -0.30, 0.56) << false;
+    QTest::newRow("0.60 m") << Eigen::Vector3d(0.80, 0.05, 0.60) << false;
+    QTest::newRow("the catalogue's") << Eigen::Vector3d(0.65, 0.15, 0.80) << true;
+    QTest::newRow("high") << Eigen::Vector3d(0.70, -0.10, 1.10) << true;
+  }
+  void toHumanLooksDownAtAHandHeldLow() {
+    QFETCH(Eigen::Vector3d, hand);
+    QFETCH(bool, level);
+    Fixture f(task::TaskKind::ToHuman);
+    f.board.holding = true;
+    f.viewFor("find-hand", hand);
+    task::PhaseCommand cmd;
+    f.phase("find-hand").onRunning(f.ctx, f.inputs(0.008), cmd);
+    const Eigen::Isometry3d T_world_camera =
+        cmd.T_world_goal * f.model.T_flange_tcp.inverse() * f.model.T_flange_camera;
+    const Eigen::Vector3d p_camera = T_world_camera.inverse() * hand;
+    const CameraIntrinsics k = kinectIntrinsics();
+    const Eigen::Vector2d px = k.project(p_camera);
+    QVERIFY2(p_camera.z() > 0.4 && px.x() > 40 && px.x() < k.width - 40 && px.y() > 40 &&
+                 px.y() < k.height - 40,
+             qPrintable(QString("the hand at (%1, %2) px, %3 m ahead")
+                            .arg(px.x())
+                            .arg(px.y())
+                            .arg(p_camera.z())));
+    const double turned =
+        Eigen::AngleAxisd(cmd.T_world_goal.linear() * f.board.T_world_home.linear().transpose())
+            .angle();
+    if (level)
+      QVERIFY2(turned < 1e-9, qPrintable(QString::number(turned)));
+    else
+      QVERIFY2(turned > 0.0 && turned <= f.settings.look_down.max_pitch_rad + 1e-9,
+               qPrintable(QString::number(turned)));
+  }
+
+  /// Tracking a receiver's palm held low turns the camera down at it as well; a hand the level
+  /// camera sees well (held high) keeps the tool level, and a held object is tracked level
+  /// (its approach goes in from the tracking pose: pitched, it ran into the object).
+  void trackingTurnsTheCameraDownAtAHandHeldLow_data() {
+    QTest::addColumn<bool>("to_human");
+    QTest::addColumn<double>("hand_z");
+    QTest::addColumn<bool>("turns_down");
+    QTest::newRow("to-human, low") << true << 0.59 << true;
+    QTest::newRow("from-human, low") << false << 0.59 << false;
+    QTest::newRow("to-human, high") << true << 1.05 << false;
+    QTest::newRow("from-human, high") << false << 1.05 << false;
+  }
+  void trackingTurnsTheCameraDownAtAHandHeldLow() {
+    QFETCH(bool, to_human);
+    QFETCH(double, hand_z);
+    QFETCH(bool, turns_down);
+    Fixture f(to_human ? task::TaskKind::ToHuman : task::TaskKind::FromHuman);
+    f.board.holding = to_human;
+    const Eigen::Vector3d hand(0.82, 0.0, hand_z);
+    f.target.seen = f.target.tracked = true;
+    f.target.speed_scale = 1.0;
+    f.target.p_world = f.target.p_world_mean = hand;
+    f.target.stamp_s = 10.0;
+    f.arm.T_world_tcp.translation() =
+        Eigen::Vector3d(0.40, 0.0, std::max(hand_z, f.workcell.lowest_track_tcp_z_m));
+    task::Phase& track = f.phase(to_human ? "track-hand" : "track-object");
+    track.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    track.onRunning(f.ctx, f.inputs(0.004), cmd);
+    QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Twist));
+    // Home's view is along world +x: turning it down is a rotation about world +y.
+    const double w_down = cmd.twist_world.tail<3>().y();
+    if (turns_down)
+      QVERIFY2(w_down > 0.05, qPrintable(QString("%1 rad/s").arg(w_down)));
+    else
+      QVERIFY2(std::abs(w_down) < 1e-9, qPrintable(QString("%1 rad/s").arg(w_down)));
   }
 
   void noViewBelowTheLowestTrackingHeight() {

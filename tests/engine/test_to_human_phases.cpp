@@ -138,8 +138,9 @@ class TestToHumanPhases : public QObject {
     QVERIFY(std::abs(cmd.twist_world.x()) < 1e-12);
   }
 
-  /// The pull that lets go is as before: 5 N along the home tool axis for 0.1 s, after the
-  /// 0.5 s on the palm.
+  /// The pull that lets go: 5 N along the home tool axis for 0.1 s, at once — not after the
+  /// 0.5 s on the palm that the tap waits for: held back that long, a strong pull that began
+  /// as the object came over the palm reached SF_force's 25 N first (pop-2026-210, 32 N).
   void waitTakeStillLetsGoOnThePull() {
     Fixture f;
     f.board.holding = true;
@@ -156,7 +157,7 @@ class TestToHumanPhases : public QObject {
           task::PhaseResult::Status::Success)
         break;
     }
-    QVERIFY2(cycles * 0.004 > 0.5 && cycles * 0.004 < 0.7, qPrintable(QString::number(cycles)));
+    QVERIFY2(cycles * 0.004 >= 0.1 && cycles * 0.004 < 0.15, qPrintable(QString::number(cycles)));
   }
 
   /// A weak pull (3 N, under release_pull_n's 5 N) that has drawn the object 2.5 cm toward the
