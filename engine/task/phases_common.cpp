@@ -396,6 +396,17 @@ void ApproachPhase::startBackOff(PhaseContext& ctx, const PhaseInputs& in, doubl
 
 // --- ClosePhase -----------------------------------------------------------------------------
 
+bool squeezingSomethingNarrower(const PhaseContext& ctx, const PhaseInputs& in) {
+  const ClosePhaseSettings& s = ctx.settings.close_phase;
+  const double narrowest_m = ctx.task.object.size_m.minCoeff();
+  const double narrower_m = ctx.task.object.shape == "cylinder" ? s.narrower_than_round_object_m
+                                                                : s.narrower_than_object_m;
+  const bool squeezing =
+      in.state->gripper_force_n > s.pressing_fraction * ctx.settings.grip_force_n;
+  return narrowest_m > 0.0 && squeezing && in.state->gripper_width_m > s.closed_width_m &&
+         in.state->gripper_width_m < narrowest_m - narrower_m;
+}
+
 PhaseResult ClosePhase::openRaisedAndRetry(PhaseContext& ctx, PhaseCommand& out,
                                            const char* failure, const char* why) const {
   out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
@@ -435,14 +446,7 @@ PhaseResult ClosePhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   // 4.4 cm on the 2.8 cm palm, 20 N a finger for the whole wait-release, 42.6 N on the hand).
   // Flat pads on a round object's side bear on a line, not a face, and stop narrower than its
   // diameter on their own (ClosePhaseSettings::narrower_than_round_object_m).
-  const double narrowest_m = ctx.task.object.size_m.minCoeff();
-  const double narrower_m = ctx.task.object.shape == "cylinder" ? s.narrower_than_round_object_m
-                                                                : s.narrower_than_object_m;
-  const bool squeezing =
-      in.state->gripper_force_n > s.pressing_fraction * ctx.settings.grip_force_n;
-  if (human_holds_ && narrowest_m > 0.0 && squeezing &&
-      in.state->gripper_width_m > s.closed_width_m &&
-      in.state->gripper_width_m < narrowest_m - narrower_m) {
+  if (human_holds_ && squeezingSomethingNarrower(ctx, in)) {
     return openRaisedAndRetry(
         ctx, out, "safety_hand",
         "the fingers stopped narrower than the object: squeezing the hand under it");

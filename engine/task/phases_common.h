@@ -167,6 +167,12 @@ class ApproachPhase : public Phase {
   double last_bearing_s_ = -1.0;
 };
 
+/// Whether the pads, pressing, stopped narrower than the (rigid) held object's narrowest side
+/// by more than its tolerance (ClosePhaseSettings::narrower_than_object_m, or
+/// narrower_than_round_object_m for a "cylinder") and not shut: what they squeeze is soft — the
+/// giver's hand, not the object (000 §3E SF_hand: the robot never closes on the hand).
+bool squeezingSomethingNarrower(const PhaseContext& ctx, const PhaseInputs& in);
+
 /// Closes on the object and checks that something is held (003 §IV-C: a fist is a failure).
 class ClosePhase : public Phase {
  public:

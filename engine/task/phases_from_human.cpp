@@ -144,6 +144,19 @@ class WaitReleasePhase : public Phase {
       ctx.board.human_holds_too = false;
       return PhaseResult::retry(track_phase_, "the object slipped out of the fingers");
     }
+    // Or they did not shut: the object slipped out and the pads, still at the grip's force,
+    // went on to what is left between them — the giver's palm beside it (2.8 cm, narrower
+    // than every graspable object). pop-2026-411: a red cube held at 4.9 cm slipped out
+    // 6 s into the wait, the pads then squeezed the palm at 2.5 cm with 20 N a finger until the
+    // scenario ended, 38.2 N on the hand (its mirrored person, right arm: 76.7 N). Open at once
+    // (000 §3E SF_hand: never close on the hand) and grasp it anew, as after a fist.
+    if (squeezingSomethingNarrower(ctx, in)) {
+      ctx.board.holding = false;
+      ctx.board.human_holds_too = false;
+      out.gripper = GripperCommand{ctx.settings.open_width_m, ctx.settings.grip_force_n};
+      return PhaseResult::retry(track_phase_,
+                                "the object slipped out: the fingers squeeze the hand beside it");
+    }
     const Eigen::Vector3d toward_robot = -ctx.board.T_world_home.linear().col(2);
     const Eigen::Vector3d f = in.f_ext_world.head<3>();
     // The object's weight comes onto the gripper as the human lets go: the robot must not sink

@@ -115,6 +115,9 @@ class TestClosePhase : public QObject {
     QTest::addColumn<double>("width_m");
     QTest::addColumn<bool>("retries");
     QTest::newRow("fist") << 0.0 << true;
+    // pop-2026-411: the cube slipped out, the pads on the 2.8 cm palm at 2.5 cm and 20 N a
+    // finger until the scenario ended (38.2 N on the hand). Before: waited on, squeezing it.
+    QTest::newRow("on the palm beside the slipped cube") << 0.025 << true;
     QTest::newRow("on the 5 cm cube") << 0.049 << false;
   }
   void anObjectSlippedOutOfTheFingersIsGraspedAnew() {
@@ -128,8 +131,9 @@ class TestClosePhase : public QObject {
     f.state.gripper_width_m = width_m;
     f.state.gripper_force_n = width_m > 0.0 ? f.settings.grip_force_n : 0.0;
     task::PhaseResult r;
+    task::PhaseCommand cmd;
     for (int i = 0; i < 50 && r.status == task::PhaseResult::Status::Running; ++i) {
-      task::PhaseCommand cmd;
+      cmd = {};
       r = wait.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
     }
     if (!retries) {
@@ -141,6 +145,8 @@ class TestClosePhase : public QObject {
     QVERIFY(r.retry_to.has_value());
     QCOMPARE(QString(f.phases[r.retry_to->index].name()), QString("track-object"));
     QVERIFY(!f.board.holding);
+    // Nothing squeezes on: the pads open (or were shut on nothing).
+    QVERIFY(width_m == 0.0 || (cmd.gripper && cmd.gripper->width_m > width_m));
   }
 
   /// On the table (to-human's close has no retry) the same stop fails without holding.
