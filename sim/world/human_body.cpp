@@ -21,6 +21,10 @@ constexpr int kHumanMask = kPalmMask & ~collision_group::kStatic;
 constexpr double kPalmHalfLength = 0.045;  // along the fingers (palm x)
 constexpr double kPalmHalfWidth = 0.042;   // across the knuckles (palm y)
 constexpr double kPalmHalfThickness = 0.014;
+/// A giver's hand holding an object by its lower part leaves at least this much of its top
+/// free (HumanBody::startHolding), and holds at least kMinHeldBand of it.
+constexpr double kFreeTopBand = 0.03;
+constexpr double kMinHeldBand = 0.01;
 constexpr double kUpperArmRadius = 0.045;
 constexpr double kForearmRadius = 0.036;
 constexpr double kHipHeight = 0.87;
@@ -178,8 +182,17 @@ void HumanBody::startHolding(SimObject& object, const HumanIntent& intent) {
   Eigen::Vector3d centre_human =
       intent.palm_target_human + normal_human * (half_along_normal + kPalmHalfThickness + 0.001);
   if (std::abs(normal_human.z()) < 0.5 && !intent.fingers_across_grasp_area) {
-    // The palm's top edge 6 cm above the object's bottom: the hand holds the bottom part only.
-    centre_human.z() += std::max(0.0, half.z() - (0.06 - kPalmHalfWidth));
+    // The palm's top edge 6 cm above the object's bottom: the hand holds the bottom part only,
+    // and leaves at least the top kFreeTopBand free, as on the shortest catalogue objects it
+    // was set on (the 9 cm cups and pill bottle). Without that bound the 8.4 cm palm covered
+    // the whole side of the 5 cm red cube and reached 1 cm over its top: no free part for a
+    // receiver's fingers (000 Fig. 3; 003 §IV-A segments the held object as what reaches
+    // beyond the hand), nobody hands a cube over hidden behind the palm, and the robot's pads,
+    // closing across the palm, squeezed it (population 2026: all 5 red-cube givers ended
+    // `timeout` after 2–5 failed closes, pop-2026-411 with 38.2 N on the palm).
+    const double palm_top_above_bottom =
+        std::max(kMinHeldBand, std::min(0.06, 2.0 * half.z() - kFreeTopBand));
+    centre_human.z() += std::max(0.0, half.z() - (palm_top_above_bottom - kPalmHalfWidth));
   }
   object.body().resetPose(T_world_human * translation(centre_human));
   closure_ = 1.0;
