@@ -74,6 +74,7 @@ class TestWorld : public QObject {
   void aCameraFollowingTheHandWatchesIt();
   void bigObjectsStayInTheGiversHand();
   void aReceiverKeepsPullingAsTheRobotYields();
+  void aGiverLeavesTheTopOfAShortObjectFree();
 };
 
 void TestWorld::pushingThePalmReadsTheForce() {
@@ -236,6 +237,7 @@ void TestWorld::regripHoldsTheObjectOutOfThePalm() {
   const auto paths =
       writePopulation({drawScenario(2026, 23), drawScenario(2026, 252), drawScenario(2026, 266)},
                       dir.path().toStdString());
+  int all_regrips = 0;
   for (const auto& path : paths) {
     SimWorld world(loadScenario(path.string()));
     const auto offsetAlongPalmNormal = [&world] {
@@ -263,9 +265,12 @@ void TestWorld::regripHoldsTheObjectOutOfThePalm() {
         "at the "
         "start",
         path.stem().string().c_str(), regrips, 1e3 * deeper_m);
-    QVERIFY2(regrips > 0, "the draw no longer knocks the object out of the grip");
+    all_regrips += regrips;
     QVERIFY(deeper_m < 0.002);
   }
+  // #266's red cube, held with its top free since aGiverLeavesTheTopOfAShortObjectFree, no
+  // longer knocks out of the grip; #23 and #252 still do.
+  QVERIFY2(all_regrips > 0, "the draws no longer knock the object out of the grip");
 }
 
 void TestWorld::sameSeedGivesIdenticalTrajectories() {
@@ -563,6 +568,39 @@ void TestWorld::aReceiverKeepsPullingAsTheRobotYields() {
   // it read 3.2 N here. Not the whole 15 N: past ~7 N the object slides in the robot's 20 N
   // grip, and the soft grip of the hand gives a little.
   QVERIFY2(felt_n > 5.0, "the person still pulls after the robot gave way");
+}
+
+void TestWorld::aGiverLeavesTheTopOfAShortObjectFree() {
+  // A giver holds an object by its lower part and offers its free top (000 Fig. 3). The palm's
+  // top edge sat 6 cm above the bottom whatever the object: on the 5 cm red cube the 8.4 cm palm
+  // covered its whole side and reached 1 cm over its top (population 2026: every red-cube giver
+  // timed out after 2-5 closes squeezing palm and cube, pop-2026-411 38.2 N on the palm). Every
+  // short object now keeps its top 3 cm above the palm (the 9 cm cups already had that), either
+  // arm; a tall one is held as before, its bottom 6 cm under the palm's top.
+  for (const char* object : {"red-cube", "white-pill-bottle", "cyan-cup", "purple-box"}) {
+    for (const Arm arm : {Arm::Right, Arm::Left}) {
+      Scenario s = loadScenario("natural-giver");
+      s.object = object;
+      s.human.active_arm = arm;
+      s.behaviour.hold_out.palm_human = human::mirrored(s.behaviour.hold_out.palm_human, arm);
+      SimWorld world(s);
+      while (world.time_s() < 1.0)
+        world.step();
+      const Eigen::Isometry3d T_palm = world.human().T_world_palm();
+      // The palm's y axis lies along its breadth (vertical for a medial palm): its top edge.
+      const double palm_top_z =
+          T_palm.translation().z() + 0.042 * std::abs(T_palm.linear().col(1).z());
+      const double height = world.taskObject().spec().size_m.z();
+      const double top_z = world.taskObject().T_world_object().translation().z() + 0.5 * height;
+      const double free_m = top_z - palm_top_z;
+      const QString where = QString("%1, %2 arm: %3 m of its top free")
+                                .arg(object)
+                                .arg(arm == Arm::Left ? "left" : "right")
+                                .arg(free_m);
+      QVERIFY2(free_m > 0.03 - 0.003, qPrintable(where));
+      QVERIFY2(free_m < std::max(0.03, height - 0.06) + 0.003, qPrintable(where));
+    }
+  }
 }
 
 QTEST_GUILESS_MAIN(TestWorld)
