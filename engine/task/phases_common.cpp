@@ -158,15 +158,23 @@ void TrackPhase::onStart(PhaseContext& ctx, const PhaseInputs& in) {
   // there (the target unseen below the Kinect's range) the pads stayed in the hand's way
   // (population 2026: 20–45 N on the wrist 0.4–0.5 s after the retry, pop-2026-120, -414).
   backing_off_ = false;
-  if (!ctx.board.holding && in.target->stamp_s >= 0.0 &&
-      (in.arm->T_world_tcp.translation() - in.target->p_world).norm() <
-          ctx.settings.track.back_off_within_m) {
+  // Where the object is: as last perceived, or — nothing perceived since the approach froze it
+  // (a wait-release whose object slipped out, pop-2026-81: opened where they stood, the
+  // palm-side finger went into the palm, 20.8 N on it) — the grasp point the pads went to.
+  const Eigen::Vector3d& p_tcp = in.arm->T_world_tcp.translation();
+  const double within = ctx.settings.track.back_off_within_m;
+  std::optional<Eigen::Vector3d> p_object;
+  if (in.target->stamp_s >= 0.0 && (p_tcp - in.target->p_world).norm() < within)
+    p_object = in.target->p_world;
+  else if ((p_tcp - ctx.board.p_world_grasp).norm() < within)
+    p_object = ctx.board.p_world_grasp;
+  if (!ctx.board.holding && p_object) {
     backing_off_ = true;
     // As the tool stands (a pitched grasp too): turning it with the pads at the object would
     // lever it out of the hand.
     const Eigen::Matrix3d& R = in.arm->T_world_tcp.linear();
     const Eigen::Vector3d axis = R.col(2);
-    const double along = (in.target->p_world - in.arm->T_world_tcp.translation()).dot(axis);
+    const double along = (*p_object - p_tcp).dot(axis);
     const double back_m =
         std::max(0.0, ctx.settings.tracking_standoff_m + ctx.gripper.grasp_depth_m - along);
     T_world_back_ = makePose(R, in.arm->T_world_tcp.translation() - axis * back_m);

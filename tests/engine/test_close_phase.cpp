@@ -248,12 +248,20 @@ class TestClosePhase : public QObject {
   /// row) opens them fully, as before.
   void backInTrackingFromTheObjectItBacksOffFirst_data() {
     QTest::addColumn<double>("target_ahead_m");
+    QTest::addColumn<bool>("target_lost");
     QTest::addColumn<bool>("backs_off");
-    QTest::newRow("at the cube, after a failed close") << 0.02 << true;
-    QTest::newRow("at the tracking distance") << 0.42 << false;
+    QTest::newRow("at the cube, after a failed close") << 0.02 << false << true;
+    QTest::newRow("at the tracking distance") << 0.42 << false << false;
+    // From a wait-release whose object slipped out (pop-2026-81): perception reported nothing
+    // since the approach; the grasp point the pads went to (Blackboard::p_world_grasp) says
+    // they are at the object. Before: opened all the way where they stood, the palm-side
+    // finger into the giver's palm, 20.8 N on it and 25.1 N on the wrist (SF_force).
+    QTest::newRow("at the cube, the target lost") << 0.02 << true << true;
+    QTest::newRow("at the tracking distance, the target lost") << 0.42 << true << false;
   }
   void backInTrackingFromTheObjectItBacksOffFirst() {
     QFETCH(double, target_ahead_m);
+    QFETCH(bool, target_lost);
     QFETCH(bool, backs_off);
     Fixture f(task::TaskKind::FromHuman);
     const Eigen::Matrix3d R =
@@ -265,6 +273,10 @@ class TestClosePhase : public QObject {
     f.target.tracked = false;
     f.target.seen = false;
     f.target.p_world = f.arm.T_world_tcp.translation() + R.col(2) * target_ahead_m;
+    if (target_lost) {
+      f.board.p_world_grasp = f.target.p_world;
+      f.target = {};  // nothing perceived: no stamp, no point
+    }
     task::Phase& track = f.phase("track-object");
     track.onStart(f.ctx, f.inputs(0.0));
     task::PhaseCommand cmd;
@@ -282,8 +294,8 @@ class TestClosePhase : public QObject {
     const Eigen::Vector3d back = cmd.T_world_goal.translation() - f.arm.T_world_tcp.translation();
     QVERIFY(back.dot(R.col(2)) < -0.3);                             // back along the tool axis…
     QVERIFY((back - back.dot(R.col(2)) * R.col(2)).norm() < 1e-9);  // …and only along it
-    QVERIFY((f.target.p_world - cmd.T_world_goal.translation()).norm() >=
-            f.settings.tracking_standoff_m);
+    const Eigen::Vector3d p_object = target_lost ? f.board.p_world_grasp : f.target.p_world;
+    QVERIFY((p_object - cmd.T_world_goal.translation()).norm() >= f.settings.tracking_standoff_m);
   }
 };
 
