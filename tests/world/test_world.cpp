@@ -51,6 +51,15 @@ double forceOnHuman(const SimWorld& world, std::string_view part) {
   return f;
 }
 
+/// The catalogue's natural giver with another object, holding it out with `arm`.
+Scenario naturalGiverWith(const char* object, Arm arm) {
+  Scenario s = loadScenario("natural-giver");
+  s.object = object;
+  s.human.active_arm = arm;
+  s.behaviour.hold_out.palm_human = human::mirrored(s.behaviour.hold_out.palm_human, arm);
+  return s;
+}
+
 }  // namespace
 
 class TestWorld : public QObject {
@@ -491,11 +500,7 @@ void TestWorld::bigObjectsStayInTheGiversHand() {
   // robot stays at home; the hand goes out and holds still.
   for (const char* object : {"book", "cereal-box", "cracker-box", "shoe-box", "juice-box"}) {
     for (const Arm arm : {Arm::Right, Arm::Left}) {
-      Scenario s = loadScenario("natural-giver");
-      s.object = object;
-      s.human.active_arm = arm;
-      s.behaviour.hold_out.palm_human = human::mirrored(s.behaviour.hold_out.palm_human, arm);
-      SimWorld world(s);
+      SimWorld world(naturalGiverWith(object, arm));
       double farthest_m = 0.0;
       while (world.time_s() < 6.0) {
         world.step();
@@ -579,11 +584,7 @@ void TestWorld::aGiverLeavesTheTopOfAShortObjectFree() {
   // arm; a tall one is held as before, its bottom 6 cm under the palm's top.
   for (const char* object : {"red-cube", "white-pill-bottle", "cyan-cup", "purple-box"}) {
     for (const Arm arm : {Arm::Right, Arm::Left}) {
-      Scenario s = loadScenario("natural-giver");
-      s.object = object;
-      s.human.active_arm = arm;
-      s.behaviour.hold_out.palm_human = human::mirrored(s.behaviour.hold_out.palm_human, arm);
-      SimWorld world(s);
+      SimWorld world(naturalGiverWith(object, arm));
       while (world.time_s() < 1.0)
         world.step();
       const Eigen::Isometry3d T_palm = world.human().T_world_palm();
