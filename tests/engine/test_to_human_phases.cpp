@@ -22,6 +22,11 @@ using namespace handover;
 
 namespace {
 
+/// The wrist's reading with the object held in the air (holdObjectInTheAir).
+const Eigen::Vector3d kInTheAir(0.8, 0.0, -3.9);
+/// The receiver's palm as vision tracks it.
+const Eigen::Vector3d kPalm(0.65, 0.15, 0.80);
+
 /// Everything a PhaseContext refers to, and inputs for one cycle.
 struct Fixture {
   Fixture() {
@@ -55,6 +60,14 @@ struct Fixture {
     in.target = &target;
     in.skeleton = &skeleton;
     return in;
+  }
+  /// The object held in the air: the wrist reads its weight (3.9 N down) and the sensor's
+  /// drift (0.8 N toward the person); over a palm tracked at kPalm when `over_palm`.
+  void holdObjectInTheAir(bool over_palm = false) {
+    board.holding = true;
+    f_world = kInTheAir;
+    if (over_palm)
+      target.p_world_mean = kPalm;
   }
   /// A tracked person whose right hand is at p_right, the left hand far from everything.
   void personWithRightHandAt(const Eigen::Vector3d& p_right) {
@@ -100,8 +113,7 @@ class TestToHumanPhases : public QObject {
   /// open palm gave way.
   void waitTakeDoesNotPressTheObjectsWeightOntoThePalm() {
     Fixture f;
-    f.board.holding = true;
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);         // over the palm, in the air
+    f.holdObjectInTheAir();
     f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));  // at the tracking distance
     f.phase("onto-palm").onStart(f.ctx, f.inputs(0.0));
     task::Phase& wait = f.phase("wait-take");
@@ -122,8 +134,7 @@ class TestToHumanPhases : public QObject {
   /// the dead band, nothing moved).
   void waitTakeYieldsToThePalmsPush() {
     Fixture f;
-    f.board.holding = true;
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.holdObjectInTheAir();
     f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));
     f.phase("onto-palm").onStart(f.ctx, f.inputs(0.0));
     task::Phase& wait = f.phase("wait-take");
@@ -143,8 +154,7 @@ class TestToHumanPhases : public QObject {
   /// as the object came over the palm reached SF_force's 25 N first (pop-2026-210, 32 N).
   void waitTakeStillLetsGoOnThePull() {
     Fixture f;
-    f.board.holding = true;
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.holdObjectInTheAir();
     f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));
     f.phase("onto-palm").onStart(f.ctx, f.inputs(0.0));
     task::Phase& wait = f.phase("wait-take");
@@ -178,8 +188,7 @@ class TestToHumanPhases : public QObject {
     QFETCH(double, drawn_m);
     QFETCH(bool, released);
     Fixture f;
-    f.board.holding = true;
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.holdObjectInTheAir();
     f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));
     f.phase("onto-palm").onStart(f.ctx, f.inputs(0.0));
     task::Phase& wait = f.phase("wait-take");
@@ -202,8 +211,7 @@ class TestToHumanPhases : public QObject {
   /// onto-palm's start, the push was "zero" and the free object was driven back into the person.
   void theReadingInTheAirIsTakenWhereNothingTouches() {
     Fixture f;
-    f.board.holding = true;
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.holdObjectInTheAir();
     f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));
     f.f_world = Eigen::Vector3d(-4.2, 5.2, 5.1);  // the forearm presses on the object
     f.phase("onto-palm").onStart(f.ctx, f.inputs(0.0));
@@ -218,7 +226,7 @@ class TestToHumanPhases : public QObject {
     QVERIFY2(cmd.twist_world.x() < -0.01 && cmd.twist_world.z() > 0.01,
              qPrintable(QString("%1 %2").arg(cmd.twist_world.x()).arg(cmd.twist_world.z())));
     // Free of it again: the robot comes to rest, it is not driven back toward the person.
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.f_world = kInTheAir;
     for (int i = 100; i < 300; ++i) {
       cmd = {};
       wait.onRunning(f.ctx, f.inputs(0.004 * i), cmd);
@@ -234,9 +242,7 @@ class TestToHumanPhases : public QObject {
   void overAndOntoThePalmStopWhereTheObjectMeetsThePerson() {
     for (const char* name : {"over-palm", "onto-palm"}) {
       Fixture f;
-      f.board.holding = true;
-      f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);  // the palm, tracked
-      f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+      f.holdObjectInTheAir(/*over_palm=*/true);
       f.phase("over-palm").onStart(f.ctx, f.inputs(0.0));
       task::Phase& phase = f.phase(name);
       if (std::string(name) != "over-palm")
@@ -266,9 +272,8 @@ class TestToHumanPhases : public QObject {
   void overPalmHoldsWhenNobodySeesTheHand() {
     Fixture f;
     f.board.holding = true;
-    const Eigen::Vector3d palm(0.65, 0.15, 0.80);
-    f.target.p_world_mean = palm;
-    f.target.p_world_skeleton_hand = palm;
+    f.target.p_world_mean = kPalm;
+    f.target.p_world_skeleton_hand = kPalm;
     task::Phase& phase = f.phase("over-palm");
     phase.onStart(f.ctx, f.inputs(0.0));
     task::PhaseCommand cmd;
@@ -300,9 +305,7 @@ class TestToHumanPhases : public QObject {
   /// wrist 24 → 28 N, 27.5 N on the person's hand).
   void ontoPalmDoesNotPushOnWhereOverPalmMetThePerson() {
     Fixture f;
-    f.board.holding = true;
-    f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.holdObjectInTheAir(/*over_palm=*/true);
     task::Phase& over = f.phase("over-palm");
     over.onStart(f.ctx, f.inputs(0.0));
     task::PhaseCommand cmd;
@@ -324,9 +327,7 @@ class TestToHumanPhases : public QObject {
     QCOMPARE(int(cmd.motion), int(task::PhaseCommand::Motion::Hold));
     // Over-palm that reached its goal without a contact leaves onto-palm its descent.
     Fixture g;
-    g.board.holding = true;
-    g.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
-    g.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    g.holdObjectInTheAir(/*over_palm=*/true);
     g.phase("over-palm").onStart(g.ctx, g.inputs(0.0));
     task::Phase& descent = g.phase("onto-palm");
     descent.onStart(g.ctx, g.inputs(0.0));
@@ -342,9 +343,7 @@ class TestToHumanPhases : public QObject {
   /// met the chest of a person holding the hand against it; SF_force tripped first, 35.7 N).
   void aStrongContactStopsOverPalmAtOnce() {
     Fixture f;
-    f.board.holding = true;
-    f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
-    f.f_world = Eigen::Vector3d(0.8, 0.0, -3.9);
+    f.holdObjectInTheAir(/*over_palm=*/true);
     task::Phase& over = f.phase("over-palm");
     over.onStart(f.ctx, f.inputs(0.0));
     task::PhaseCommand cmd;
@@ -364,7 +363,7 @@ class TestToHumanPhases : public QObject {
   void overPalmSlowsWhereTheObjectCanMeetThePerson() {
     Fixture f;
     f.board.holding = true;
-    f.target.p_world_mean = Eigen::Vector3d(0.65, 0.15, 0.80);
+    f.target.p_world_mean = kPalm;
     f.target.seen = true;
     task::Phase& over = f.phase("over-palm");
     over.onStart(f.ctx, f.inputs(0.0));
@@ -416,7 +415,7 @@ class TestToHumanPhases : public QObject {
     f.personWithRightHandAt(Eigen::Vector3d(0.61, 0.41, 0.75));  // held out over the cube
     for (int i = 0; i < 250; ++i)
       QCOMPARE(int(step()), int(task::PhaseCommand::Motion::Hold));
-    f.personWithRightHandAt(Eigen::Vector3d(0.65, 0.15, 0.80));  // held out to the robot
+    f.personWithRightHandAt(kPalm);  // held out to the robot
     int held = 0;
     while (step() == task::PhaseCommand::Motion::Hold && held < 1000)
       ++held;
@@ -458,7 +457,7 @@ class TestToHumanPhases : public QObject {
   void aHandArrivingHoldsTheNextPhasesToo() {
     Fixture f;
     f.target.p_world_mean = kCube;
-    f.personWithRightHandAt(Eigen::Vector3d(0.65, 0.15, 0.80));
+    f.personWithRightHandAt(kPalm);
     task::Phase& over = f.phase("over-object");
     over.onStart(f.ctx, f.inputs(0.0));
     task::PhaseCommand cmd;
