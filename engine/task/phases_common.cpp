@@ -133,8 +133,8 @@ PhaseResult FindTargetPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in,
   // Sightings in a row: one frame's false match (docs/vision.md) is not a target.
   if (!target.tracked)
     sightings_ = graspable_votes_ = not_graspable_votes_ = seen_in_row_ = 0;
+  // (seen_goal is set already: every sighting is also a frame seen in a row.)
   if (sightings_ >= find.sightings) {
-    ctx.board.seen_goal = goal_;
     // 000 Eq. 4 by majority over the sightings (a partly hidden object measures wrongly).
     if (not_graspable_votes_ > graspable_votes_)
       return PhaseResult::failed("not_graspable",
@@ -188,10 +188,7 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
   out.needs_vision = true;
   out.near_human = true;
   if (backing_off_) {
-    const double widest_m = std::max(ctx.task.object.size_m.x(), ctx.task.object.size_m.y());
-    out.gripper = GripperCommand{std::min(ctx.settings.open_width_m,
-                                          widest_m + ctx.settings.close_phase.wider_than_object_m),
-                                 ctx.settings.grip_force_n};
+    out.gripper = openClearOfObject(ctx);
     out.needs_vision = false;  // the target is nearer than the camera can see
     out.motion = PhaseCommand::Motion::Pose;
     out.T_world_goal = T_world_back_;
@@ -403,6 +400,13 @@ void ApproachPhase::startBackOff(PhaseContext& ctx, const PhaseInputs& in, doubl
 }
 
 // --- ClosePhase -----------------------------------------------------------------------------
+
+GripperCommand openClearOfObject(const PhaseContext& ctx) {
+  const double widest_m = std::max(ctx.task.object.size_m.x(), ctx.task.object.size_m.y());
+  return GripperCommand{
+      std::min(ctx.settings.open_width_m, widest_m + ctx.settings.close_phase.wider_than_object_m),
+      ctx.settings.grip_force_n};
+}
 
 bool squeezingSomethingNarrower(const PhaseContext& ctx, const PhaseInputs& in) {
   const ClosePhaseSettings& s = ctx.settings.close_phase;

@@ -167,6 +167,11 @@ class ApproachPhase : public Phase {
   double last_bearing_s_ = -1.0;
 };
 
+/// The fingers opened only clear of the object's widest side (ClosePhaseSettings::
+/// wider_than_object_m), no wider than fully open: opened all the way next to a hand, the
+/// palm-side finger sweeps into the palm.
+GripperCommand openClearOfObject(const PhaseContext& ctx);
+
 /// Whether the pads, pressing, stopped narrower than the (rigid) held object's narrowest side
 /// by more than its tolerance (ClosePhaseSettings::narrower_than_object_m, or
 /// narrower_than_round_object_m for a "cylinder") and not shut: what they squeeze is soft — the

@@ -153,13 +153,8 @@ class WaitReleasePhase : public Phase {
     if (squeezingSomethingNarrower(ctx, in)) {
       ctx.board.holding = false;
       ctx.board.human_holds_too = false;
-      // Only clear of the object's widest side, as tracking's back-off opens them: all the
-      // way, the palm-side finger sweeps into the palm beside it.
-      const Eigen::Vector3d& size = ctx.task.object.size_m;
-      out.gripper = GripperCommand{
-          std::min(ctx.settings.open_width_m,
-                   std::max(size.x(), size.y()) + ctx.settings.close_phase.wider_than_object_m),
-          ctx.settings.grip_force_n};
+      // Only clear of the object's widest side, as tracking's back-off opens them.
+      out.gripper = openClearOfObject(ctx);
       return PhaseResult::retry(track_phase_,
                                 "the object slipped out: the fingers squeeze the hand beside it");
     }
