@@ -144,8 +144,12 @@ Trip SafetySupervisor::firstFailure(const SafetyInputs& in, double body_distance
     return Trip::Body;
   }
   if (verdict_.body_base_distance_m < s.body_limit_from_base_m) {
-    say("body point %.3f m from the robot base axis < %.3f m: inside the workspace (SF_body)",
-        verdict_.body_base_distance_m, s.body_limit_from_base_m);
+    // Where the point is, so that a log tells a person in the workspace from a misread.
+    const Eigen::Vector3d& p_body = *in.p_world_nearest_body;
+    say("body point (%.3f, %.3f, %.3f) m, %.3f m from the robot base axis < %.3f m: inside the "
+        "workspace (SF_body)",
+        p_body.x(), p_body.y(), p_body.z(), verdict_.body_base_distance_m,
+        s.body_limit_from_base_m);
     return Trip::Body;
   }
   // The camera limit only while the robot closes on the body (SafetySettings::

@@ -94,7 +94,7 @@ class ComparingPerception : public perception::Perception {
       bad = std::min(e_obj, e_palm) > 0.15;
     } else {
       std::printf(" | %s (%s)", std::string(vision::statusName(p.packet.status)).c_str(),
-                  p.reason.substr(0, 90).c_str());
+                  p.reason.c_str());
     }
     if (const vision::WristDetection* w = inner_.wristDetection();
         w != nullptr && vision::hasTarget(w->packet.status)) {
