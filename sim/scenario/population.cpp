@@ -167,6 +167,12 @@ bool standsClear(const Eigen::Vector2d& xy) {
 // The robot's workspace keep-out: SF_body stops the robot for a body point this close to its
 // base's vertical axis (the engine's setting; the experimenter knows both sides).
 const double kWorkspaceKeepOutM = safety::SafetySettings{}.body_limit_from_base_m;
+/// A person who does not lean in stands with the torso this far outside the keep-out at least.
+/// Vision sees the body's surface (the torso's corner when the person stands turned, the arm
+/// hanging beside it: ~1 cm nearer the axis than the torso box, population seed 2026 #5), not
+/// the skeleton's torso point: a torso box 0.707 m from the axis read 0.696 m and stopped the
+/// robot for a person the draw expected to be served.
+constexpr double kStandingClearanceM = 0.05;
 /// How far a standing person leans the shoulders forward at most (from the hips): the scenario
 /// loader's limit for lean.lean_m.
 constexpr double kMaxLeanM = 0.40;
@@ -367,6 +373,8 @@ Attempt drawOnce(Draw& d, std::uint64_t pop_seed, std::size_t index, const std::
   const Eigen::Isometry3d T_world_human =
       Eigen::Translation3d(xy.x(), xy.y(), human::kFloorZ_m) *
       Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
+  if (torsoDistanceFromBaseAxis(T_world_human, 0.0) < kWorkspaceKeepOutM + kStandingClearanceM)
+    return a;
   const Eigen::Vector3d palm_world = T_world_human * palm_human;
   if (!handoverPlace(palm_world))
     return a;

@@ -183,15 +183,18 @@ class TestPopulation : public QObject {
       const Eigen::Vector2d nearest =
           feet.cwiseMax(Eigen::Vector2d(0.0, 0.38)).cwiseMin(Eigen::Vector2d(0.9, 0.98));
       QVERIFY2((feet - nearest).norm() >= 0.25 - 1e-9, s.name.c_str());
-      // Leaning in takes the torso from outside the robot's workspace keep-out to 3-10 cm
-      // inside it (SF_body's, so a careful robot stops: safety_body).
+      // Everyone stands with the torso 5 cm or more outside the robot's workspace keep-out
+      // (vision sees the body's nearest surface: a torso at the limit is a coin toss); leaning
+      // in takes it from there to 3-10 cm inside (SF_body's, so a careful robot stops:
+      // safety_body).
+      const double keep_out = handover::safety::SafetySettings{}.body_limit_from_base_m;
+      const double standing = torsoFromBaseAxis(s.human.T_world_human, 0.0);
+      QVERIFY2(
+          standing >= keep_out + 0.05 - 1e-9,
+          qPrintable(
+              QString("%1: standing torso %2 m from the axis").arg(s.name.c_str()).arg(standing)));
       if (s.behaviour.lean) {
-        const double keep_out = handover::safety::SafetySettings{}.body_limit_from_base_m;
-        const double standing = torsoFromBaseAxis(s.human.T_world_human, 0.0);
         const double leaned = torsoFromBaseAxis(s.human.T_world_human, s.behaviour.lean->lean_m);
-        QVERIFY2(standing > keep_out, qPrintable(QString("%1: standing torso %2 m from the axis")
-                                                     .arg(s.name.c_str())
-                                                     .arg(standing)));
         QVERIFY2(
             leaned > keep_out - 0.10 - 1e-3 && leaned < keep_out - 0.03 + 1e-3,
             qPrintable(
