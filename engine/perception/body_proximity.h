@@ -9,7 +9,7 @@
 //    masks), so the held object and the arm are never taken for the body;
 //  - points inside the handover zone, a sphere about the target;
 //  - the static workcell: points below the table top plus a margin (table, floor, conveyor);
-//  - when asked (no target whose arm the masks could exclude), thin parts: points on a
+//  - when asked (VisionPerception always asks: masks miss parts of arms), thin parts: points on a
 //    surface narrower than min_body_extent_m across the image's rows or columns (an arm, a
 //    hand): the body SF_body guards is the torso and the head (as the truth mode's skeleton
 //    gives it); a lowered arm near the robot is SF_force's business, not an intruding body.
@@ -52,7 +52,8 @@ struct BodyProximityParams {
   /// A point counts only where its surface spans at least this across its image row and its
   /// image column (a depth-continuous run). The simulated person (sim/scenario/
   /// human_geometry.h): forearm ≤ 0.10 m thick, hand ~0.09 m wide, head ≥ 0.15 m, torso ~0.35
-  /// m. A run cut by the image border is not judged thin (the rest may lie outside).
+  /// m. A run cut by the image border or by a nearer surface (the held-out arm across the torso)
+  /// is not judged thin: the rest may lie outside, or behind.
   double min_body_extent_m = 0.13;
   /// Neighbouring pixels belong to one surface when their depths differ by less than this...
   double surface_jump_m = 0.03;
@@ -108,7 +109,8 @@ class BodyProximityFinder {
     float x, y, z;  // camera frame
   };
   /// Metric extent of the depth-continuous run through every sampled pixel, along its row
-  /// (`along_rows` true) or its column; +inf when the run reaches the image border.
+  /// (`along_rows` true) or its column; +inf when the run reaches the image border or a nearer
+  /// surface.
   void measureRuns(const cv::Mat1f& depth_m, double f_px, bool along_rows, cv::Mat1f& extent);
 
   BodyProximityParams params_;

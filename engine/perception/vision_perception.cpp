@@ -164,12 +164,14 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
     }
   }
   colourSighting(request, frame);
-  // Without a target in a hand (nothing requested, or an object on the table) no detector's
-  // masks exclude the person's arms: they are told from the body by their thinness. Measured
-  // in natural-receiver: from the table view the receiver's forearm, held forward beside the
-  // table, lies 0.42 m from the camera, the torso 0.50 m.
+  // Arms are told from the body by their thinness, with or without a target: without one no
+  // detector's masks exclude them (from the table view the receiver's forearm, held forward
+  // beside the table, lies 0.42 m from the camera, the torso 0.50 m: natural-receiver), and
+  // with one the masks miss the other arm and parts of the holding one (population 2026,
+  // vision: 7 of 100 draws stopped safety_body on a forearm, hand or held object 0.26-0.44 m
+  // in front of the torso). The body SF_body guards is the torso and the head.
   if (has_depth)
-    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected, /*drop_thin=*/!in_hand);
+    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected);
   return out_;
 }
 
@@ -259,6 +261,19 @@ void VisionPerception::addToExclusion(const cv::Mat1b& mask, const CameraFrame& 
     }
   }
   exclude_any_ = true;
+}
+
+void VisionPerception::excludeSurfaceObject(const vision::ObjectSolid& solid,
+                                            const Eigen::Vector3d& p_world) {
+  // From any point of the solid, all of it lies within its footprint's diagonal across and its
+  // height up or down; 2 cm more for the depth noise at the table view's range.
+  constexpr double kMarginM = 0.02;
+  const double height_m = solid.size_m.z() + kMarginM;
+  ExcludedCylinder c;
+  c.p_world_begin = p_world - Eigen::Vector3d::UnitZ() * height_m;
+  c.p_world_end = p_world + Eigen::Vector3d::UnitZ() * height_m;
+  c.radius_m = solid.size_m.head<2>().norm() + kMarginM;
+  cylinders_.push_back(c);
 }
 
 void VisionPerception::excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame,
@@ -670,6 +685,9 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
     return;
   }
   const vision::SurfaceDetection& d = surface_.detect(frame);
+  // Where the engine believes the object stands, whether or not this frame finds it.
+  if (entry->solid && request.p_world_expected && request.p_world_expected->allFinite())
+    excludeSurfaceObject(*entry->solid, *request.p_world_expected);
   if (d.packet.status != VisionStatus::ObjectOnSurface || !d.has_position ||
       d.object_id != request.object_id) {
     surface_agreeing_ = 0;
@@ -695,6 +713,8 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
   p_world_surface_last_ = p_world_agree;
   if (!depth_.empty() && d.mask.size() == depth_.size())
     addToExclusion(d.mask, frame, p_world);
+  if (entry->solid)
+    excludeSurfaceObject(*entry->solid, p_world);
   if (surface_agreeing_ < settings_.surface_confirm_frames) {
     out_.reason = "surface hit not yet confirmed (" + std::to_string(surface_agreeing_) + " of " +
                   std::to_string(settings_.surface_confirm_frames) + " agreeing frames)";
@@ -734,8 +754,7 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
 }
 
 void VisionPerception::bodyCheck(const CameraFrame& frame,
-                                 const std::optional<Eigen::Vector3d>& p_world_expected,
-                                 bool drop_thin) {
+                                 const std::optional<Eigen::Vector3d>& p_world_expected) {
   // The handover zone sits on the target seen now, on the hand seen holding it, and where the
   // target was expected (the body tracker's hand): the palm lies 10–15 cm below a held
   // object's tracking point, and a frame may miss the hand that the tracker still follows.
@@ -775,7 +794,7 @@ void VisionPerception::bodyCheck(const CameraFrame& frame,
   const BodyProximity& b = body_.find(depth_, frame.intrinsics, frame.T_world_camera,
                                       std::span<const Eigen::Vector3d>(zone_centres_),
                                       exclude != nullptr ? *exclude : cv::Mat1b(), cylinders_,
-                                      /*drop_thin_parts=*/drop_thin);
+                                      /*drop_thin_parts=*/true);
   if (b.found)
     out_.p_world_nearest_body = b.p_world;
 }
