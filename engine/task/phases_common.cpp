@@ -213,7 +213,15 @@ PhaseResult TrackPhase::onRunning(PhaseContext& ctx, const PhaseInputs& in, Phas
     return PhaseResult::running();
   }
   lost_s_ = 0.0;
+  // Candidates are judged against where the target is tracked, unless the body tracker's hand
+  // is elsewhere: a track that slid onto the torso or the head (the wrist model's arm-like
+  // torso edge, skin colour's face) would go on confirming itself (population 2026 #0, vision:
+  // 30 s tracking a gloved giver's head, 0.4 m above the pill bottle). The hand joint is coarse,
+  // but it is never the head.
   out.perception.p_world_expected = target.p_world;
+  if (const auto& hand = target.p_world_skeleton_hand;
+      hand && (target.p_world - *hand).norm() > ctx.settings.track_off_hand_m)
+    out.perception.p_world_expected = *hand;
   if (target.seen && target.stamp_s > last_stamp_s_) {
     last_stamp_s_ = target.stamp_s;
     stability_.update(target.stamp_s, target.p_world);

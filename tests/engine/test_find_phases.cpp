@@ -8,7 +8,9 @@
 //    widest side (a tall box held low was above the view, a long one's front inside the
 //    Kinect's minimum range);
 //  - to-human watches the palm from its side nearer the robot's mid-plane (from the far side a
-//    palm held to the robot's right ran the wrist into its limits).
+//    palm held to the robot's right ran the wrist into its limits);
+//  - tracking gates perception's candidates about the body tracker's hand once its track lies
+//    farther from it than a held object's grasp point can.
 
 #include <QtTest>
 #include <optional>
@@ -243,6 +245,43 @@ class TestFindPhases : public QObject {
       QVERIFY2(w_down > 0.05, qPrintable(QString("%1 rad/s").arg(w_down)));
     else
       QVERIFY2(std::abs(w_down) < 1e-9, qPrintable(QString("%1 rad/s").arg(w_down)));
+  }
+
+  void trackingLooksAboutTheHandWhenTheTrackLeftIt_data() {
+    QTest::addColumn<bool>("to_human");
+    QTest::addColumn<double>("track_above_hand_m");
+    QTest::addColumn<bool>("about_the_hand");
+    // A held object's grasp point lies up to ~0.15 m above the palm; the head 0.4 m.
+    QTest::newRow("from-human, on the object") << false << 0.12 << false;
+    QTest::newRow("from-human, on the head") << false << 0.40 << true;
+    QTest::newRow("to-human, on the palm") << true << 0.02 << false;
+    QTest::newRow("to-human, on the face") << true << 0.45 << true;
+  }
+  void trackingLooksAboutTheHandWhenTheTrackLeftIt() {
+    // A track that slid from the hand onto the torso or the head (population 2026 #0, vision)
+    // confirmed itself: perception gated its candidates about the track. Away from the body
+    // tracker's hand it gates them about the hand.
+    QFETCH(bool, to_human);
+    QFETCH(double, track_above_hand_m);
+    QFETCH(bool, about_the_hand);
+    Fixture f(to_human ? task::TaskKind::ToHuman : task::TaskKind::FromHuman);
+    f.board.holding = to_human;
+    const Eigen::Vector3d hand(0.80, -0.05, 0.95);
+    const Eigen::Vector3d tracked = hand + Eigen::Vector3d(0.0, 0.0, track_above_hand_m);
+    f.target.p_world_skeleton_hand = hand;
+    f.target.seen = f.target.tracked = true;
+    f.target.speed_scale = 1.0;
+    f.target.p_world = f.target.p_world_mean = tracked;
+    f.target.stamp_s = 10.0;
+    f.arm.T_world_tcp.translation() = Eigen::Vector3d(0.40, -0.05, 1.00);
+    task::Phase& track = f.phase(to_human ? "track-hand" : "track-object");
+    track.onStart(f.ctx, f.inputs(0.0));
+    task::PhaseCommand cmd;
+    track.onRunning(f.ctx, f.inputs(0.004), cmd);
+    QVERIFY(cmd.perception.p_world_expected.has_value());
+    const Eigen::Vector3d& expected = *cmd.perception.p_world_expected;
+    QVERIFY2(((about_the_hand ? hand : tracked) - expected).norm() < 1e-9,
+             qPrintable(QString("expected at %1 m above the hand").arg(expected.z() - hand.z())));
   }
 
   void noViewBelowTheLowestTrackingHeight() {
