@@ -345,8 +345,9 @@ struct EngineSettings {
   double lost_hold_s = 1.0;
   /// While tracking, a target this far from the body tracker's hand is not the hand or what it
   /// holds: perception looks for candidates about the hand instead (as the find phase does, and
-  /// with VisionSettings::expected_gate_m's and TargetTrackerParams::max_offset_m's 0.25 m: the
-  /// tallest graspable object's grasp point, near its top, lies ~0.15 m from the palm).
+  /// with VisionPerceptionSettings::expected_gate_m's and TargetTrackerParams::max_offset_m's
+  /// 0.25 m: the tallest graspable object's grasp point, near its top, lies ~0.15 m from the
+  /// palm).
   double track_off_hand_m = 0.25;
   /// During the blind approach the body tracker's hand moving this far means the hand moved:
   /// back to tracking rather than closing on air.
