@@ -9,7 +9,7 @@
 //    masks), so the held object and the arm are never taken for the body;
 //  - points inside the handover zone, a sphere about the target;
 //  - the static workcell: points below the table top plus a margin (table, floor, conveyor);
-//  - when asked (VisionPerception always asks: masks miss parts of arms), thin parts: points on a
+//  - when asked (no target whose arm the masks could exclude), thin parts: points on a
 //    surface narrower than min_body_extent_m across the image's rows or columns (an arm, a
 //    hand): the body SF_body guards is the torso and the head (as the truth mode's skeleton
 //    gives it); a lowered arm near the robot is SF_force's business, not an intruding body.

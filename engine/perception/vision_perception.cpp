@@ -164,14 +164,16 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
     }
   }
   colourSighting(request, frame);
-  // Arms are told from the body by their thinness, with or without a target: without one no
-  // detector's masks exclude them (from the table view the receiver's forearm, held forward
-  // beside the table, lies 0.42 m from the camera, the torso 0.50 m: natural-receiver), and
-  // with one the masks miss the other arm and parts of the holding one (population 2026,
-  // vision: 7 of 100 draws stopped safety_body on a forearm, hand or held object 0.26-0.44 m
-  // in front of the torso). The body SF_body guards is the torso and the head.
+  // Without a target in a hand (nothing requested, or an object on the table) no detector's
+  // masks exclude the person's arms: they are told from the body by their thinness. Measured
+  // in natural-receiver: from the table view the receiver's forearm, held forward beside the
+  // table, lies 0.42 m from the camera, the torso 0.50 m. With a target in a hand the filter
+  // would also drop the arms the masks miss (population 2026, vision: 7 of 100 draws stopped
+  // safety_body on a forearm, hand or held box 0.26-0.44 m in front of the torso), but then
+  // leaning-in's hand, coming along with the torso, pushed its box into the gripper past SF_force's
+  // 25 N before the torso was seen inside the keep-out (test_engine_episodes_vision): not yet.
   if (has_depth)
-    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected);
+    bodyCheck(frame, in_hand ? expected_ : request.p_world_expected, /*drop_thin=*/!in_hand);
   return out_;
 }
 
@@ -754,7 +756,8 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
 }
 
 void VisionPerception::bodyCheck(const CameraFrame& frame,
-                                 const std::optional<Eigen::Vector3d>& p_world_expected) {
+                                 const std::optional<Eigen::Vector3d>& p_world_expected,
+                                 bool drop_thin) {
   // The handover zone sits on the target seen now, on the hand seen holding it, and where the
   // target was expected (the body tracker's hand): the palm lies 10–15 cm below a held
   // object's tracking point, and a frame may miss the hand that the tracker still follows.
@@ -794,7 +797,7 @@ void VisionPerception::bodyCheck(const CameraFrame& frame,
   const BodyProximity& b = body_.find(depth_, frame.intrinsics, frame.T_world_camera,
                                       std::span<const Eigen::Vector3d>(zone_centres_),
                                       exclude != nullptr ? *exclude : cv::Mat1b(), cylinders_,
-                                      /*drop_thin_parts=*/true);
+                                      /*drop_thin_parts=*/drop_thin);
   if (b.found)
     out_.p_world_nearest_body = b.p_world;
 }

@@ -169,8 +169,9 @@ class VisionPerception : public Perception {
   void loadFreeHand(const CameraFrame& frame);
   void surfaceObject(const Request& request, const CameraFrame& frame);
   /// SF_body's nearest body point: the target, its arm and the handover zone excluded, and
-  /// thin parts (arms, hands) dropped.
-  void bodyCheck(const CameraFrame& frame, const std::optional<Eigen::Vector3d>& p_world_expected);
+  /// with `drop_thin` thin parts (arms, hands) dropped.
+  void bodyCheck(const CameraFrame& frame, const std::optional<Eigen::Vector3d>& p_world_expected,
+                 bool drop_thin);
   void setTarget(const Eigen::Vector3d& p_camera, vision::VisionStatus status,
                  const std::string& source);
   /// Marks the mask's pixels as the target's for the body check, those within reach of the

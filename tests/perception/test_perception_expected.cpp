@@ -7,7 +7,7 @@
 //    expected_gate_m from it is never the target, and the body check does not take the hand,
 //    the forearm or the object for the body;
 //  - without one, the perception's own track of the last accepted target gates the same way;
-//  - BodyProximityFinder's thin-part filter (used for every goal) drops an arm-wide bar
+//  - BodyProximityFinder's thin-part filter (used without a target in a hand) drops an arm-wide bar
 //    and keeps a torso-wide slab;
 //  - the requested table object is not the body anywhere within its own size of where it is
 //    expected.
@@ -243,17 +243,6 @@ void TestPerceptionExpected::thinPartsAreNotTheBodyWhenAsked() {
   QVERIFY(none.p_world_nearest_body);
   QVERIFY2(std::abs((T.inverse() * *none.p_world_nearest_body).z() - 1.5) < 0.01,
            "goal None took the arm-wide bar for the body");
-  // So does a held object's goal: the giver's other arm, or the holding arm where no detector
-  // masked it, is no intruding body either (population 2026, vision: 7 of 100 draws stopped
-  // safety_body on a forearm, hand or held object 0.26-0.44 m in front of the torso).
-  Request carried;
-  carried.goal = Goal::CarriedObject;
-  carried.p_world_expected = T * Eigen::Vector3d(0.0, 0.3, 1.0);  // nothing there
-  perception_->reset();
-  const Percept& held = perception_->perceive(carried, g);
-  QVERIFY(held.p_world_nearest_body);
-  QVERIFY2(std::abs((T.inverse() * *held.p_world_nearest_body).z() - 1.5) < 0.01,
-           "a carried-object goal took the arm-wide bar for the body");
 }
 
 void TestPerceptionExpected::aKnownTableObjectIsNotTheBody() {
