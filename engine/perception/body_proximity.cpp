@@ -44,11 +44,8 @@ void BodyProximityFinder::measureRuns(const cv::Mat1f& depth_m, double f_px, boo
     int begin = 0;        // first pixel of the current run
     int last_valid = -1;  // last pixel with a reading in it
     float last_z = 0.f;
-    // A run cut by a nearer surface (an occluding edge: the held-out arm across the torso)
-    // goes on behind it, as one cut by the image border: its extent is not known.
-    bool begin_occluded = false;
-    const auto close = [&](int end, bool end_occluded) {  // the run [begin, end] ends
-      const bool open = begin == 0 || end == length - 1 || begin_occluded || end_occluded;
+    const auto close = [&](int end) {  // the run [begin, end] (inclusive) ends
+      const bool open = begin == 0 || end == length - 1;
       // Its sampled positions: stride/2 + k·stride within [begin, end].
       int k = begin <= stride / 2 ? 0 : (begin - stride / 2 + stride - 1) / stride;
       for (int i = stride / 2 + k * stride; i <= end; i += stride, ++k) {
@@ -63,24 +60,22 @@ void BodyProximityFinder::measureRuns(const cv::Mat1f& depth_m, double f_px, boo
       const float z = at(i);
       if (!(z > 0.f)) {
         if (last_valid >= 0 && i - last_valid > params_.max_hole_px) {
-          close(last_valid, false);
+          close(last_valid);
           begin = i;
-          begin_occluded = false;
           last_valid = -1;
         }
         continue;
       }
       if (last_valid >= 0 && std::abs(z - last_z) > jump) {
-        close(i - 1, /*end_occluded=*/z < last_z);
+        close(i - 1);
         begin = i;
-        begin_occluded = last_z < z;
       } else if (last_valid < 0 && i > 0) {
         begin = std::max(begin, i);  // after a long hole the run starts here
       }
       last_valid = i;
       last_z = z;
     }
-    close(length - 1, false);
+    close(length - 1);
   }
 }
 

@@ -52,8 +52,7 @@ struct BodyProximityParams {
   /// A point counts only where its surface spans at least this across its image row and its
   /// image column (a depth-continuous run). The simulated person (sim/scenario/
   /// human_geometry.h): forearm ≤ 0.10 m thick, hand ~0.09 m wide, head ≥ 0.15 m, torso ~0.35
-  /// m. A run cut by the image border or by a nearer surface (the held-out arm across the torso)
-  /// is not judged thin: the rest may lie outside, or behind.
+  /// m. A run cut by the image border is not judged thin (the rest may lie outside).
   double min_body_extent_m = 0.13;
   /// Neighbouring pixels belong to one surface when their depths differ by less than this...
   double surface_jump_m = 0.03;
@@ -109,8 +108,7 @@ class BodyProximityFinder {
     float x, y, z;  // camera frame
   };
   /// Metric extent of the depth-continuous run through every sampled pixel, along its row
-  /// (`along_rows` true) or its column; +inf when the run reaches the image border or a nearer
-  /// surface.
+  /// (`along_rows` true) or its column; +inf when the run reaches the image border.
   void measureRuns(const cv::Mat1f& depth_m, double f_px, bool along_rows, cv::Mat1f& extent);
 
   BodyProximityParams params_;

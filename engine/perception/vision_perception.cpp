@@ -167,11 +167,7 @@ const Percept& VisionPerception::perceive(const Request& request, const CameraFr
   // Without a target in a hand (nothing requested, or an object on the table) no detector's
   // masks exclude the person's arms: they are told from the body by their thinness. Measured
   // in natural-receiver: from the table view the receiver's forearm, held forward beside the
-  // table, lies 0.42 m from the camera, the torso 0.50 m. With a target in a hand the filter
-  // would also drop the arms the masks miss (population 2026, vision: 7 of 100 draws stopped
-  // safety_body on a forearm, hand or held box 0.26-0.44 m in front of the torso), but then
-  // leaning-in's hand, coming along with the torso, pushed its box into the gripper past SF_force's
-  // 25 N before the torso was seen inside the keep-out (test_engine_episodes_vision): not yet.
+  // table, lies 0.42 m from the camera, the torso 0.50 m.
   if (has_depth)
     bodyCheck(frame, in_hand ? expected_ : request.p_world_expected, /*drop_thin=*/!in_hand);
   return out_;
@@ -263,19 +259,6 @@ void VisionPerception::addToExclusion(const cv::Mat1b& mask, const CameraFrame& 
     }
   }
   exclude_any_ = true;
-}
-
-void VisionPerception::excludeSurfaceObject(const vision::ObjectSolid& solid,
-                                            const Eigen::Vector3d& p_world) {
-  // From any point of the solid, all of it lies within its footprint's diagonal across and its
-  // height up or down; 2 cm more for the depth noise at the table view's range.
-  constexpr double kMarginM = 0.02;
-  const double height_m = solid.size_m.z() + kMarginM;
-  ExcludedCylinder c;
-  c.p_world_begin = p_world - Eigen::Vector3d::UnitZ() * height_m;
-  c.p_world_end = p_world + Eigen::Vector3d::UnitZ() * height_m;
-  c.radius_m = solid.size_m.head<2>().norm() + kMarginM;
-  cylinders_.push_back(c);
 }
 
 void VisionPerception::excludeWristArm(const vision::WristDetection& w, const CameraFrame& frame,
@@ -687,9 +670,6 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
     return;
   }
   const vision::SurfaceDetection& d = surface_.detect(frame);
-  // Where the engine believes the object stands, whether or not this frame finds it.
-  if (entry->solid && request.p_world_expected && request.p_world_expected->allFinite())
-    excludeSurfaceObject(*entry->solid, *request.p_world_expected);
   if (d.packet.status != VisionStatus::ObjectOnSurface || !d.has_position ||
       d.object_id != request.object_id) {
     surface_agreeing_ = 0;
@@ -715,8 +695,6 @@ void VisionPerception::surfaceObject(const Request& request, const CameraFrame& 
   p_world_surface_last_ = p_world_agree;
   if (!depth_.empty() && d.mask.size() == depth_.size())
     addToExclusion(d.mask, frame, p_world);
-  if (entry->solid)
-    excludeSurfaceObject(*entry->solid, p_world);
   if (surface_agreeing_ < settings_.surface_confirm_frames) {
     out_.reason = "surface hit not yet confirmed (" + std::to_string(surface_agreeing_) + " of " +
                   std::to_string(settings_.surface_confirm_frames) + " agreeing frames)";

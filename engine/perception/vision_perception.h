@@ -168,8 +168,7 @@ class VisionPerception : public Perception {
   void colourSighting(const Request& request, const CameraFrame& frame);
   void loadFreeHand(const CameraFrame& frame);
   void surfaceObject(const Request& request, const CameraFrame& frame);
-  /// SF_body's nearest body point: the target, its arm and the handover zone excluded, and
-  /// with `drop_thin` thin parts (arms, hands) dropped.
+  /// `drop_thin`: without a target, arms and hands are told from the body by their thinness.
   void bodyCheck(const CameraFrame& frame, const std::optional<Eigen::Vector3d>& p_world_expected,
                  bool drop_thin);
   void setTarget(const Eigen::Vector3d& p_camera, vision::VisionStatus status,
@@ -178,11 +177,6 @@ class VisionPerception : public Perception {
   /// target's world point only (a wrong mask must not hide the torso).
   void addToExclusion(const cv::Mat1b& mask, const CameraFrame& frame,
                       const Eigen::Vector3d& p_world_target);
-  /// The requested object standing on the table, from any point of it (a face centre, the top
-  /// centre, the engine's expectation): a vertical cylinder as wide as the solid's footprint
-  /// diagonal and twice its height about the point. Its detection's mask may cover only the
-  /// faces it matched, and a large object's far corners lie beyond the handover zone.
-  void excludeSurfaceObject(const vision::ObjectSolid& solid, const Eigen::Vector3d& p_world);
   /// Skin-coloured pixels within reach of the target: the bare forearm up to the elbow.
   void excludeSkinArm(const CameraFrame& frame, const Eigen::Vector3d& p_world_target);
   /// The wrist model's hand, object and forearm masks and its forearm cylinder, when it found

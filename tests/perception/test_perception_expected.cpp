@@ -7,10 +7,8 @@
 //    expected_gate_m from it is never the target, and the body check does not take the hand,
 //    the forearm or the object for the body;
 //  - without one, the perception's own track of the last accepted target gates the same way;
-//  - BodyProximityFinder's thin-part filter (used without a target in a hand) drops an arm-wide bar
-//    and keeps a torso-wide slab;
-//  - the requested table object is not the body anywhere within its own size of where it is
-//    expected.
+//  - BodyProximityFinder's thin-part filter (used without a target) drops an arm-wide bar
+//    and keeps a torso-wide slab.
 #include <QTest>
 #include <cmath>
 #include <string>
@@ -62,7 +60,6 @@ class TestPerceptionExpected : public QObject {
   void falseTargetFarFromTheExpectedHandIsRefused();
   void ownTrackGatesWithoutAnExpectedPoint();
   void thinPartsAreNotTheBodyWhenAsked();
-  void aKnownTableObjectIsNotTheBody();
 
  private:
   std::unique_ptr<VisionPerception> perception_;
@@ -243,36 +240,6 @@ void TestPerceptionExpected::thinPartsAreNotTheBodyWhenAsked() {
   QVERIFY(none.p_world_nearest_body);
   QVERIFY2(std::abs((T.inverse() * *none.p_world_nearest_body).z() - 1.5) < 0.01,
            "goal None took the arm-wide bar for the body");
-}
-
-void TestPerceptionExpected::aKnownTableObjectIsNotTheBody() {
-  // A 14 cm block 0.16-0.30 m beside where the engine expects the requested object, at its
-  // height: outside the handover zone's 0.15 m, inside a 30 x 18 cm shoe box's reach from any
-  // point of it (population 2026 #13, #38, vision: SF_body on the shoe box's near corner,
-  // which overhangs the table's static box and which its top face's mask did not cover).
-  RgbdFrame f = wallFrame(1.5f);
-  const CameraIntrinsics& K = f.intrinsics;
-  const auto pixels = [&](double from_m, double to_m, double f_px, double c_px) {
-    return cv::Range(static_cast<int>(std::lround(c_px + from_m * f_px / 0.6)),
-                     static_cast<int>(std::lround(c_px + to_m * f_px / 0.6)));
-  };
-  f.depth_m(pixels(-0.07, 0.07, K.fy, K.cy), pixels(0.16, 0.30, K.fx, K.cx)).setTo(0.6f);
-  f.T_world_camera = levelCameraAt(Eigen::Vector3d(0.0, 0.0, 1.2));
-  const auto nearestBody = [&](int object_id) {
-    Request r;
-    r.goal = Goal::SurfaceObject;
-    r.object_id = object_id;
-    r.p_world_expected = f.T_world_camera * Eigen::Vector3d(0.0, 0.0, 0.6);
-    perception_->reset();
-    const Percept& out = perception_->perceive(r, f);
-    if (!out.p_world_nearest_body)
-      qFatal("no body point for object %d", object_id);
-    return (f.T_world_camera.inverse() * *out.p_world_nearest_body).z();
-  };
-  constexpr int kShoeBox = 15, kRedCube = 2;
-  QVERIFY2(std::abs(nearestBody(kShoeBox) - 1.5) < 0.01, "the shoe box was taken for the body");
-  // The 5 cm cube reaches no farther than the zone: the block beside it is the nearest body.
-  QVERIFY2(std::abs(nearestBody(kRedCube) - 0.6) < 0.01, "a block beside the cube was not seen");
 }
 
 QTEST_GUILESS_MAIN(TestPerceptionExpected)
