@@ -59,6 +59,13 @@ struct Fixture {
     in.skeleton = &skeleton;
     return in;
   }
+  /// Perception sees the target at p_world now, at full speed.
+  void seeTargetAt(const Eigen::Vector3d& p_world) {
+    target.seen = target.tracked = true;
+    target.speed_scale = 1.0;
+    target.p_world = target.p_world_mean = p_world;
+    target.stamp_s = 10.0;
+  }
   /// Where the phase sends the tcp, after its first cycle with the hand at p_hand.
   Eigen::Vector3d viewFor(const char* name, const Eigen::Vector3d& p_hand) {
     target.p_world_skeleton_hand = p_hand;
@@ -228,10 +235,7 @@ class TestFindPhases : public QObject {
     Fixture f(to_human ? task::TaskKind::ToHuman : task::TaskKind::FromHuman);
     f.board.holding = to_human;
     const Eigen::Vector3d hand(0.82, 0.0, hand_z);
-    f.target.seen = f.target.tracked = true;
-    f.target.speed_scale = 1.0;
-    f.target.p_world = f.target.p_world_mean = hand;
-    f.target.stamp_s = 10.0;
+    f.seeTargetAt(hand);
     f.arm.T_world_tcp.translation() =
         Eigen::Vector3d(0.40, 0.0, std::max(hand_z, f.workcell.lowest_track_tcp_z_m));
     task::Phase& track = f.phase(to_human ? "track-hand" : "track-object");
@@ -269,10 +273,7 @@ class TestFindPhases : public QObject {
     const Eigen::Vector3d hand(0.80, -0.05, 0.95);
     const Eigen::Vector3d tracked = hand + Eigen::Vector3d(0.0, 0.0, track_above_hand_m);
     f.target.p_world_skeleton_hand = hand;
-    f.target.seen = f.target.tracked = true;
-    f.target.speed_scale = 1.0;
-    f.target.p_world = f.target.p_world_mean = tracked;
-    f.target.stamp_s = 10.0;
+    f.seeTargetAt(tracked);
     f.arm.T_world_tcp.translation() = Eigen::Vector3d(0.40, -0.05, 1.00);
     task::Phase& track = f.phase(to_human ? "track-hand" : "track-object");
     track.onStart(f.ctx, f.inputs(0.0));
